@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -26,9 +27,9 @@ def cache(tmp_path, monkeypatch):
     return tmp_path / "cache"
 
 
-def _beat(eq, tws=12 * KNOT, twa=45 * DEG):
-    lbx, ubx = bounds(YD41, twa, twa, coupled=eq.coupled)
-    s = solve_point(eq, tws, (1.0, 0.0), lbx, ubx, initial_guess(YD41, tws, twa))
+def _beat(eq, tws=12 * KNOT, twa=45 * DEG, boat=YD41):
+    lbx, ubx = bounds(boat, twa, twa, coupled=eq.coupled)
+    s = solve_point(eq, tws, (1.0, 0.0), lbx, ubx, initial_guess(boat, tws, twa))
     assert s.success, s.status
     return s
 
@@ -60,6 +61,27 @@ def test_compiled_solver_is_cached_and_gives_the_sx_iterates(cache):
     assert c.iterations == sx.iterations
     np.testing.assert_allclose(c.x, sx.x, rtol=1e-9, atol=1e-12)
     assert [p.name for p in cache.iterdir()] == [Path(eq.library).name]  # no build leftovers
+
+
+@needs_compiler
+def test_one_library_serves_every_design_of_a_structure(cache):
+    """Built once for the YD-41, the library solves a design variant too (the boat's numbers are NLP
+    parameters), with the SX virtual machine's answer for that variant."""
+    ss = YD41.sail_set("upwind")
+    var = dataclasses.replace(YD41, rig=dataclasses.replace(YD41.rig, P=YD41.rig.P * 1.04),
+                              hull=dataclasses.replace(YD41.hull, displacement=YD41.hull.displacement * 0.95))
+    with cc.compile_policy("always"):
+        built = build_equilibrium(YD41, ss)
+    stamp = Path(built.library).stat().st_mtime_ns
+    with cc.compile_policy("auto"):
+        eq = build_equilibrium(var, ss)
+    assert eq.library == built.library and Path(eq.library).stat().st_mtime_ns == stamp
+    assert len(list(cache.glob("vpp_nlp_*.so"))) == 1
+    with cc.compile_policy("never"):
+        sx = build_equilibrium(var, ss)
+    a, b, base = _beat(eq, boat=var), _beat(sx, boat=var), _beat(built)
+    np.testing.assert_allclose(a.x, b.x, rtol=1e-9, atol=1e-12)
+    assert abs(a.x[0] - base.x[0]) > 1e-3  # another design, another speed
 
 
 def test_the_key_follows_the_graph(cache, monkeypatch):

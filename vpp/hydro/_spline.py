@@ -7,10 +7,18 @@ the whole real line and never drops to a spurious zero.
 
 Interpolants are built once per (name, grid, values) and cached; the model functions build per-hull
 curves from numbers only (the boat is floats), then evaluate them on possibly symbolic arguments.
+
+Inside :func:`coefficients_as_arguments` (used when the equilibrium is traced for a compiled library,
+:mod:`vpp.solve.lift`) a curve is instead a call of a B-spline on the same knots with its coefficients
+as an argument, so that a boat's curves become numbers of the graph that can be lifted into
+parameters. Both give the same values: the coefficients are those CasADi's interpolant fits (the
+same not-a-knot knots, the collocation system solved directly; they agree to ~1e-14).
 """
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import functools
 
 import casadi as ca
@@ -20,6 +28,7 @@ from vpp.util.pchip import pchip
 from vpp.util.smooth import smooth_clamp
 
 _SYMBOLIC = (ca.SX, ca.MX, ca.DM)
+_AS_ARGUMENTS: contextvars.ContextVar[dict | None] = contextvars.ContextVar("spline_coefficients", default=None)
 
 
 def is_symbolic(x) -> bool:
@@ -27,9 +36,58 @@ def is_symbolic(x) -> bool:
     return isinstance(x, _SYMBOLIC)
 
 
+@contextlib.contextmanager
+def coefficients_as_arguments():
+    """Inside the block, curves evaluated on SX arguments are B-spline calls whose coefficients are
+    SX symbols (module notes). Yields ``{(name, grid, values): coefficient symbol}``, filled as the
+    curves are traced (one entry per distinct curve), so that the caller can make them inputs."""
+    found: dict = {}
+    token = _AS_ARGUMENTS.set(found)
+    try:
+        yield found
+    finally:
+        _AS_ARGUMENTS.reset(token)
+
+
 @functools.cache
 def _interpolant(name: str, grid: tuple[float, ...], values: tuple[float, ...]) -> ca.Function:
     return ca.interpolant(name, "bspline", [list(grid)], list(values))
+
+
+def _not_a_knot(grid: tuple[float, ...]) -> list[float]:
+    """The knots of CasADi's cubic ``bspline`` interpolant on ``grid`` (not-a-knot ends)."""
+    return [grid[0]] * 4 + list(grid[2:-2]) + [grid[-1]] * 4
+
+
+@functools.cache
+def _parametric(name: str, grid: tuple[float, ...]) -> ca.Function:
+    """``(x, c) -> y``: the cubic B-spline on the knots of ``grid`` with coefficients ``c``, kept as a
+    call in SX graphs (``never_inline``)."""
+    x, c = ca.MX.sym("x"), ca.MX.sym("c", len(grid))
+    y = ca.bspline(x, c, [_not_a_knot(grid)], [3], 1, {})
+    return ca.Function(f"{name}_c", [x, c], [y], {"never_inline": True})
+
+
+@functools.cache
+def _coefficients(grid: tuple[float, ...], values: tuple[float, ...]) -> ca.DM:
+    """The coefficients on :func:`_not_a_knot` knots that interpolate ``values`` at ``grid``."""
+    collocation = np.array(ca.bspline_dual(list(grid), [_not_a_knot(grid)], [3]))
+    return ca.DM(np.linalg.solve(collocation, np.asarray(values)))
+
+
+def _curve(name: str, grid: tuple[float, ...], values: tuple[float, ...], x):
+    found = _AS_ARGUMENTS.get()
+    if found is None or not isinstance(x, ca.SX):
+        return _interpolant(name, grid, values)(x)
+    key = (name, grid, values)
+    if key not in found:
+        found[key] = ca.SX.sym(f"{name}_c{len(found)}", len(grid))
+    return _parametric(name, grid)(x, found[key])
+
+
+def coefficient_values(found: dict) -> np.ndarray:
+    """The coefficients of the curves :func:`coefficients_as_arguments` collected, in its order."""
+    return np.concatenate([np.asarray(_coefficients(g, v)).ravel() for _, g, v in found] or [[]])
 
 
 def _pchip_resample(g, v, n: int = 4):
@@ -78,7 +136,7 @@ def spline(name: str, grid, values, x, *, width: float, extrapolate: bool = Fals
     xc = smooth_clamp(x, lo, hi, width)
     if shape_preserving:
         g, v = _pchip_resample(g, v)
-    y = _interpolant(name, tuple(g), tuple(v))(xc)
+    y = _curve(name, tuple(g), tuple(v), xc)
     if extrapolate:
         # x - xc is ~0 inside, ~(x - hi) above and ~(x - lo) below; split it smoothly by sign
         d = x - xc

@@ -9,8 +9,12 @@ built only on request (:func:`compile_policy` ``"always"``, ``vpp polar --compil
 every later run that builds the same graph (policy ``"auto"``, the default). ``"never"`` keeps the
 SX virtual machine.
 
-The cache (``$VPP_CACHE_DIR``, default ``~/.cache/vpp``) holds one shared library per graph, named by
-the SHA-256 of the NLP function's generated C source, the model-source hash
+The compiled NLP is the *lifted* one (:mod:`vpp.solve.lift`): the boat's numbers are parameters, so a
+library serves every boat of one structure (the same sail set kinds and coefficient sets, model
+options and table grids), e.g. every variant of a batch, which then compiles once per installation.
+
+The cache (``$VPP_CACHE_DIR``, default ``~/.cache/vpp``) holds one shared library per structure, named by
+the SHA-256 of the lifted NLP function's generated C source, the model-source hash
 (:func:`vpp.model_options.model_source_hash`), the CasADi version and the compiler flags. A library is
 written to a temporary name and renamed, so a concurrent or interrupted build never leaves a half
 library under the cache name. Without a C compiler (``$CC``, ``gcc`` or ``cc`` on the PATH) the SX

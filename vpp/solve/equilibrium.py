@@ -28,25 +28,31 @@ fixing either.
 
 The NLP is built once (SX, exact Hessian) and reused with parameters ``p = (tws, w_speed,
 w_vmg, hs, tp)``; see ``docs/ARCHITECTURE.md``. It runs on CasADi's SX virtual machine, or compiled
-to C where :mod:`vpp.solve.compile` has a library for the same graph (same iterates, about half the
-time per iteration).
+to C where :mod:`vpp.solve.compile` has a library for its structure (same iterates, about half the
+time per iteration). The compiled NLP is traced with the boat's numbers lifted out into further
+parameters (:mod:`vpp.solve.lift`, ``Equilibrium.boat_parameters``), so that one library serves every
+boat of one structure.
 """
 
 from __future__ import annotations
 
+import contextlib
+import functools
 import warnings
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import casadi as ca
 import numpy as np
 
 from vpp.aero.forces import aero_forces
 from vpp.boat import Boat, SailSet
+from vpp.hydro._spline import coefficient_values, coefficients_as_arguments
 from vpp.hydro.forces import hydro_forces
 from vpp.hydro.hydrostatics import righting_moment, trim_and_sinkage, trim_moment
 from vpp.model_options import ModelOptions
 from vpp.solve.chatter import NAN_NOTE, captured_casadi_warnings
+from vpp.solve.lift import lift_constants
 from vpp.solve.variables import INDEX, NX, SCALE
 
 REEF_TIE_BREAK = 1e-4  #: scaled-objective cost of one unit of reef (flat costs nothing)
@@ -85,6 +91,12 @@ class Equilibrium:
     coupled: bool = True  #: trim and sinkage act on the resistance (solve with ``bounds(..., coupled=...)``)
     model: ModelOptions | None = None  #: the model choices it was built with
     library: str | None = None  #: the compiled NLP it runs on (None: CasADi's SX virtual machine)
+    #: the boat's numbers the compiled NLP takes after the five solve parameters (empty on SX)
+    boat_parameters: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    def parameters(self, tws: float, weights: tuple[float, float], sea: tuple[float, float] = (0.0, 1.0)):
+        """The NLP's parameter vector: (tws [m/s], w_speed, w_vmg, hs [m], tp [s]) and the boat's numbers."""
+        return np.concatenate([[tws, *weights, *sea], self.boat_parameters])
 
 
 def _residuals(boat: Boat, sail_set: SailSet, x, tws, hs, tp, added_resistance, hydro_options, coupled=True,
@@ -145,51 +157,76 @@ def build_equilibrium(boat: Boat, sail_set: SailSet, *, added_resistance: Callab
     if coupled is not None:
         model = replace(model, coupled=coupled)
     hydro_options = model.hydro_keywords() | (hydro_options or {})
-    aero_options, coupled = model.aero_keywords(), model.coupled
+    trace = functools.partial(_trace, boat, sail_set, added_resistance, hydro_options, model.coupled,
+                              model.aero_keywords())
+    compiled = _compiled(trace)
+    if compiled is not None:
+        (cold, warm, library), (nlp, out, names, n_g, boat_parameters) = compiled
+    else:
+        nlp, out, names, n_g, boat_parameters = trace(parametric=False)
+        cold = ca.nlpsol("vpp_cold", "ipopt", nlp, IPOPT_COMMON)
+        warm = ca.nlpsol("vpp_warm", "ipopt", nlp, IPOPT_COMMON | IPOPT_WARM | shared_derivatives(cold))
+        library = None
+    return Equilibrium(boat, sail_set, cold, warm, out, names, n_g, model.coupled, model, library, boat_parameters)
+
+
+def _trace(boat, sail_set, added_resistance, hydro_options, coupled, aero_options, *, parametric: bool):
+    """Trace the NLP ``(x, p) -> (f, g)`` and the outputs function.
+
+    ``parametric``: the boat's numbers (its constants and its curves' spline coefficients) are lifted
+    out of the NLP into parameters after the first five (:mod:`vpp.solve.lift`), so that the NLP is
+    the same for every boat of one structure; their values are returned as ``boat_parameters``
+    (empty otherwise). Returns (nlp, outputs, output names, number of residuals, boat_parameters)."""
     xs = ca.SX.sym("xs", NX)  # scaled
     p = ca.SX.sym("p", 5)  # tws [m/s], w_speed, w_vmg, hs [m], tp [s]
     x = xs * ca.DM(SCALE)
-    g, named = _residuals(boat, sail_set, x, p[0], p[3], p[4], added_resistance, hydro_options, coupled,
-                          aero_options)
+    with coefficients_as_arguments() if parametric else contextlib.nullcontext({}) as curves:
+        g, named = _residuals(boat, sail_set, x, p[0], p[3], p[4], added_resistance, hydro_options, coupled,
+                              aero_options)
     v, twa, reef = x[INDEX["speed"]], x[INDEX["twa"]], x[INDEX["reef"]]
     f = -(p[1] * v + p[2] * v * ca.cos(twa)) / SCALE[0] + REEF_TIE_BREAK * (1.0 - reef)
-    cold, warm, library = _solvers(ca.Function("nlp", [xs, p], [f, g], ["x", "p"], ["f", "g"]))
+    pc = ca.vertcat(p, *curves.values())
+    nlp = ca.Function("nlp", [xs, pc], [f, g], ["x", "p"], ["f", "g"])
+    boat_parameters = np.zeros(0)
+    if parametric:
+        nlp, constants = lift_constants(nlp, pc.numel())
+        boat_parameters = np.concatenate([coefficient_values(curves), constants])
     names = tuple(named)
     column = ca.vertcat(*[named[n] if isinstance(named[n], ca.SX) else ca.SX(named[n]) for n in names])
-    scaled = ca.Function("outputs_scaled", [xs, p], [column])
+    scaled = ca.Function("outputs_scaled", [xs, pc], [column])
     # the reported quantities from the same trace, taking the physical x and (tws, hs, tp)
     xp, tws, hs, tp = ca.SX.sym("x", NX), ca.SX.sym("tws"), ca.SX.sym("hs"), ca.SX.sym("tp")
-    out = ca.Function("outputs", [xp, tws, hs, tp], [scaled(xp / ca.DM(SCALE), ca.vertcat(tws, 0, 0, hs, tp))])
-    return Equilibrium(boat, sail_set, cold, warm, out, names, int(g.numel()), coupled, model, library)
+    coefficients = ca.DM(coefficient_values(curves)) if curves else ca.DM(0, 1)
+    arg = ca.vertcat(tws, 0, 0, hs, tp, coefficients)
+    out = ca.Function("outputs", [xp, tws, hs, tp], [scaled(xp / ca.DM(SCALE), arg)])
+    return nlp, out, names, int(g.numel()), boat_parameters
 
 
-def _solvers(nlp: ca.Function) -> tuple[ca.Function, ca.Function, str | None]:
-    """The cold and warm IPOPT solvers of ``nlp`` (x, p) -> (f, g), and the compiled library they run
-    on (None: the SX virtual machine), following :func:`vpp.solve.compile.policy`.
-
-    Both solvers share one set of derivative functions (gradient, Jacobian, Lagrangian Hessian): built
-    symbolically once for the cold solver and handed to the warm one, or loaded from the library."""
+def _compiled(trace: Callable):
+    """The solvers on a compiled library of the parametric NLP, following
+    :func:`vpp.solve.compile.policy`: ``((cold, warm, library path), trace(parametric=True))``, or None
+    when the SX virtual machine is to be used (policy, no library and none to be built, no compiler,
+    or a library that does not load). Both solvers share the library's derivative functions."""
     from vpp.model_options import model_source_hash
     from vpp.solve import compile as cc
 
     rule = cc.policy()
-    wanted = rule == "always" or (rule == "auto" and cc.any_cached())
-    key = cc.library_key(nlp, model_source_hash()) if wanted else ""
-    lib = cc.cached_library(key) if key else None
-    cold = None
+    if not (rule == "always" or (rule == "auto" and cc.any_cached())):
+        return None
+    traced = trace(parametric=True)
+    key = cc.library_key(traced[0], model_source_hash())
+    lib = cc.cached_library(key)
     if lib is None and rule == "always":
-        cold = ca.nlpsol("vpp_cold", "ipopt", nlp, IPOPT_COMMON)
-        lib = cc.build_library(cold, key)
-    if lib is not None:
-        try:
-            return (ca.nlpsol("vpp_cold", "ipopt", str(lib), IPOPT_COMMON),
-                    ca.nlpsol("vpp_warm", "ipopt", str(lib), IPOPT_COMMON | IPOPT_WARM), str(lib))
-        except RuntimeError as e:  # e.g. truncated, or built for another platform: solve on SX, say so
-            warnings.warn(f"{lib}: cannot load this compiled NLP ({str(e).splitlines()[0]}); delete it to "
-                          "rebuild. Using CasADi's SX virtual machine", RuntimeWarning, stacklevel=2)
-    if cold is None:
-        cold = ca.nlpsol("vpp_cold", "ipopt", nlp, IPOPT_COMMON)
-    return cold, ca.nlpsol("vpp_warm", "ipopt", nlp, IPOPT_COMMON | IPOPT_WARM | shared_derivatives(cold)), None
+        lib = cc.build_library(ca.nlpsol("vpp_cold", "ipopt", traced[0], IPOPT_COMMON), key)
+    if lib is None:
+        return None
+    try:
+        return (ca.nlpsol("vpp_cold", "ipopt", str(lib), IPOPT_COMMON),
+                ca.nlpsol("vpp_warm", "ipopt", str(lib), IPOPT_COMMON | IPOPT_WARM), str(lib)), traced
+    except RuntimeError as e:  # e.g. truncated, or built for another platform: solve on SX, say so
+        warnings.warn(f"{lib}: cannot load this compiled NLP ({str(e).splitlines()[0]}); delete it to "
+                      "rebuild. Using CasADi's SX virtual machine", RuntimeWarning, stacklevel=3)
+        return None
 
 
 def shared_derivatives(solver: ca.Function) -> dict:
@@ -218,7 +255,7 @@ def solve_point(eq: Equilibrium, tws: float, weights: tuple[float, float], lbx, 
                 warm: Solution | None = None, sea: tuple[float, float] = (0.0, 1.0)) -> Solution:
     """Solve one point from ``x0`` (physical units), warm-started from ``warm`` if given.
     ``sea`` = (Hs [m], Tp [s]) of the sea state (ignored in calm water)."""
-    args = {"x0": np.asarray(x0) / SCALE, "p": [tws, *weights, *sea], "lbx": lbx / SCALE, "ubx": ubx / SCALE,
+    args = {"x0": np.asarray(x0) / SCALE, "p": eq.parameters(tws, weights, sea), "lbx": lbx / SCALE, "ubx": ubx / SCALE,
             "lbg": 0.0, "ubg": 0.0}
     solver = eq.solver_cold
     if warm is not None and warm.lam_x is not None:

@@ -241,7 +241,7 @@ def kkt_at(eq, st: PointState) -> KKT:
     """The KKT system of point ``st`` from the built NLP ``eq`` (its own gradient, Jacobian and
     Lagrangian-Hessian functions, :class:`vpp.solve.equilibrium.Equilibrium`)."""
     xs, lbs, ubs = st.x / SCALE, st.lbx / SCALE, st.ubx / SCALE
-    p = [st.tws, *st.weights, 0.0, 1.0]
+    p = eq.parameters(st.tws, st.weights)
     solver = eq.solver_cold
     grad_f = np.asarray(solver.get_function("nlp_grad_f")(xs, p)[1]).ravel()
     g, jac = solver.get_function("nlp_jac_g")(xs, p)
