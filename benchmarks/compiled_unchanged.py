@@ -35,7 +35,7 @@ def main(paths):
             boat = vpp.load_boat(path)
             res, secs = {}, {}
             for rule in ("never", "always"):
-                sweep._equilibrium.cache_clear()
+                sweep.clear_built_nlps()
                 with cc.compile_policy(rule):
                     t0 = time.perf_counter()
                     res[rule] = vpp.solve_polar(boat, jobs=1).table

@@ -79,7 +79,7 @@ def beat_helm(data: dict, name: str) -> dict:
     except Exception as e:  # noqa: BLE001 - a failure is data
         row |= {"status": f"error: {type(e).__name__}: {e}"[:200], "rudder_deg": np.nan}
     finally:
-        sweep._equilibrium.cache_clear()
+        sweep.clear_built_nlps()
     return row
 
 

@@ -139,7 +139,7 @@ def yd41_against_winvpp(names) -> pd.DataFrame:
             undo()
             from vpp.solve import sweep
 
-            sweep._equilibrium.cache_clear()
+            sweep.clear_built_nlps()
         for tws, g in pts.groupby("tws_ms"):
             w = ref[ref["tws_ms"] == tws]
             beat, _, run, _ = acc.grid_vmg(w["twa_deg"], w["vs_kn"])

@@ -414,3 +414,23 @@ def test_cli_batch_runs_valid_variants_and_exits_2_for_invalid(tmp_path):
 def test_unreachable_scheduler_is_an_input_error():
     with pytest.raises(InputError, match="cannot connect to a Dask scheduler"):
         DaskExecutor("tcp://127.0.0.1:9", timeout=1)
+
+
+@pytest.mark.skipif(__import__("vpp.solve.compile").solve.compile.compiler() is None, reason="no C compiler")
+def test_cli_batch_compile_builds_one_library_per_structure_not_per_variant(tmp_path, monkeypatch):
+    """Three designs, two sail-set structures (the jib set; A2 and A5 are one structure): two libraries,
+    built before the variants run, and every variant's polar solved on them."""
+    import vpp.solve.compile as cc
+
+    monkeypatch.setenv("VPP_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setattr(cc, "CFLAGS", ("-O0", "-fPIC", "-shared"))  # seconds, not gcc -O1's
+    p = write_variants(tmp_path, "sweep:\n  rig.P: [16.2, 16.6, 17.0]\n")
+    args = ["batch", str(p), "--out", str(tmp_path / "o"), "--tws", "10", "--twa", "90,135", "--jobs", "1",
+            "--compile", "--quiet"]
+    r = CliRunner().invoke(main, args)
+    assert r.exit_code == 0, r.output
+    assert len(list((tmp_path / "cache").glob("vpp_nlp_*.so"))) == 2
+    solved = [json.loads(f.read_text())["meta"]["solver"] for f in (tmp_path / "o").glob("rig.P_*/rig.P_*.json")]
+    assert len(solved) == 3 and all(s["failed_points"] == 0 for s in solved)
+    libraries = {f.name for f in (tmp_path / "cache").glob("vpp_nlp_*.so")}
+    assert all(set(s["nlp"].values()) == libraries for s in solved)  # every variant on the two libraries

@@ -134,9 +134,9 @@ def test_defaults_are_the_model_functions_own():
 def test_default_options_solve_bit_identically():
     boat = _boat()
     kw = dict(tws=[10], twa=[60, 135], beat=False, run=False, waves=None)
-    sweep._equilibrium.cache_clear()
+    sweep.clear_built_nlps()
     plain = vpp.solve_polar(boat, **kw)
-    sweep._equilibrium.cache_clear()
+    sweep.clear_built_nlps()
     given = vpp.solve_polar(boat, model=ModelOptions(), **kw)
     cols = ["boat_speed_kn", "heel_deg", "leeway_deg", "rudder_deg", "trim_deg", "sinkage_m", "flat", "reef"]
     assert plain.table[cols].equals(given.table[cols])

@@ -7,7 +7,7 @@ import sys
 
 import click
 
-from vpp.cli.options import model_from_cli, solve_options, waves_from_cli
+from vpp.cli.options import compile_option, compile_rule, model_from_cli, solve_options, waves_from_cli
 from vpp.cli.support import (
     EXIT_BUG,
     EXIT_INPUT,
@@ -32,9 +32,10 @@ from vpp.util.progress import progress_callback
 @click.option("--twa", "twa_text", help="True wind angles [deg] for every variant. Default: each boat file's grid.")
 @click.option("--format", "formats", default="csv,table,json", show_default=True,
               help="Polar formats written per variant: csv, table, json, png.")
+@compile_option
 @solve_options
 @reporting_errors
-def batch(variants_file, out_dir, jobs, scheduler, tws_text, twa_text, formats, quiet, force, waves_cli,
+def batch(variants_file, out_dir, jobs, scheduler, tws_text, twa_text, formats, compile_nlp, quiet, force, waves_cli,
           model_pairs):
     """Solve every variant in VARIANTS_FILE and write OUT/summary.csv.
 
@@ -53,7 +54,14 @@ def batch(variants_file, out_dir, jobs, scheduler, tws_text, twa_text, formats, 
 
     from vpp.cli.options import parse_grid
     from vpp.io.polar_io import WRITERS
-    from vpp.studies.batch import check_scheduler_address, load_variants, make_executor, run_batch
+    from vpp.solve.compile import compile_policy
+    from vpp.studies.batch import (
+        check_scheduler_address,
+        load_variants,
+        make_executor,
+        prepare_libraries,
+        run_batch,
+    )
 
     fmts = [f.strip() for f in formats.split(",") if f.strip()]
     for f in fmts:
@@ -76,9 +84,12 @@ def batch(variants_file, out_dir, jobs, scheduler, tws_text, twa_text, formats, 
                         sum(len(v.boat.sail_sets) for v in spec.variants), jobs or os.cpu_count() or 1, force, quiet)
     executor = make_executor(jobs, scheduler, n_tasks=len(spec.variants)) if spec.variants else None
     try:
-        result = run_batch(spec, out, executor=executor, tws=tws, twa=twa, formats=fmts,
-                           waves=waves_from_cli(waves_cli), model=model,
-                           progress=progress_callback(quiet, "batch", "variants"))
+        with compile_policy(compile_rule(compile_nlp)):
+            if compile_nlp and spec.variants:  # compile here once, not in every worker at the same time
+                prepare_libraries(spec.variants[0].boat, waves=waves_from_cli(waves_cli), model=model)
+            result = run_batch(spec, out, executor=executor, tws=tws, twa=twa, formats=fmts,
+                               waves=waves_from_cli(waves_cli), model=model,
+                               progress=progress_callback(quiet, "batch", "variants"))
     finally:
         if executor is not None:
             executor.close(cancel=sys.exc_info()[0] is not None)

@@ -65,6 +65,21 @@ def solve_options(fn):
     return click.option("--quiet", is_flag=True, help="No progress, table or summary output.")(fn)
 
 
+def compile_option(fn):
+    """Add --compile/--no-compile (``compile_nlp``: True, False or None; see :func:`compile_rule`)."""
+    return click.option(
+        "--compile/--no-compile", "compile_nlp", default=None,
+        help="--compile: build the C library of each NLP structure where none is cached (5-15 s of gcc per "
+             "sail-set structure, once per installation: every boat and variant of that structure then "
+             "loads it). --no-compile: CasADi's virtual machine only. Default: use cached libraries "
+             "(env VPP_COMPILE=auto|always|never).")(fn)
+
+
+def compile_rule(compile_nlp: bool | None) -> str | None:
+    """The :func:`vpp.solve.compile.compile_policy` for ``--compile``/``--no-compile``/neither."""
+    return {True: "always", False: "never", None: None}[compile_nlp]
+
+
 def model_from_cli(pairs) -> dict | None:
     """The option changes given on the command line (None when there are none); one-line errors."""
     from vpp.model_options import parse_model_pairs

@@ -6,7 +6,14 @@ import os
 
 import click
 
-from vpp.cli.options import model_from_cli, parse_grid, solve_options, waves_from_cli
+from vpp.cli.options import (
+    compile_option,
+    compile_rule,
+    model_from_cli,
+    parse_grid,
+    solve_options,
+    waves_from_cli,
+)
 from vpp.cli.support import check_grid_size, check_output_dir, exit_for_failed_points, reporting_errors
 from vpp.errors import InputError
 
@@ -23,10 +30,7 @@ from vpp.errors import InputError
 @click.option("--sail-set", "sail_sets", multiple=True, help="Only this sail set (repeatable). Default: all.")
 @click.option("--jobs", default=None, type=click.IntRange(1, 64),
               help="Worker processes (default: all cores).")
-@click.option("--compile/--no-compile", "compile_nlp", default=None,
-              help="--compile: build the C library of each sail set's NLP where none is cached (5-15 s of "
-                   "gcc per sail set, once; later runs load it). --no-compile: CasADi's virtual machine only. "
-                   "Default: use cached libraries (env VPP_COMPILE=auto|always|never).")
+@compile_option
 @solve_options
 @reporting_errors
 def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, jobs, compile_nlp, quiet, force, waves_cli,
@@ -54,7 +58,7 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, jobs, comp
     jobs = jobs or os.cpu_count() or 1
     check_grid_size(len(tws or boat.conditions.tws), len(twa or boat.conditions.twa),
                     len(sail_sets or boat.sail_sets), jobs, force, quiet)
-    with compile_policy({True: "always", False: "never", None: None}[compile_nlp]):
+    with compile_policy(compile_rule(compile_nlp)):
         result = solve_polar(boat, tws, twa, sail_sets=list(sail_sets) or None, jobs=jobs, model=model,
                              waves=waves_from_cli(waves_cli),
                              progress=polar_progress(quiet, len(twa or boat.conditions.twa)))

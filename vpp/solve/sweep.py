@@ -44,10 +44,23 @@ def _waves_term(boat: Boat, waves_key):
     return added_resistance_term(boat, waves, tps)
 
 
-@functools.lru_cache(maxsize=32)
 def _equilibrium(boat: Boat, set_name: str, waves_key=None, model: ModelOptions | None = None) -> Equilibrium:
     """One NLP per boat, sail set, wave model (``waves_key`` = (Waves, Tp values) or None) and model
-    options (None: the boat file's; :func:`vpp.solve.equilibrium.build_equilibrium`)."""
+    options (None: the boat file's; :func:`vpp.solve.equilibrium.build_equilibrium`), and per compile
+    policy and library folder in force (an NLP built on SX is not reused once ``--compile`` is asked)."""
+    from vpp.solve import compile as cc
+
+    return _built_equilibrium(boat, set_name, waves_key, model, cc.policy(), str(cc.cache_dir()))
+
+
+def clear_built_nlps() -> None:
+    """Forget the NLPs :func:`_equilibrium` keeps (e.g. between boats of a long run)."""
+    _built_equilibrium.cache_clear()
+
+
+@functools.lru_cache(maxsize=32)
+def _built_equilibrium(boat: Boat, set_name: str, waves_key, model, policy: str, folder: str) -> Equilibrium:
+    """:func:`_equilibrium`, cached; ``policy`` and ``folder`` only key the cache."""
     raw = _waves_term(boat, waves_key).function if waves_key is not None else None
     return build_equilibrium(boat, boat.sail_set(set_name), added_resistance=raw,
                              model=boat.model if model is None else model)
@@ -207,7 +220,8 @@ def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[fl
                              "sunk form; crew fore-aft position optimised (vpp.hydro.hydrostatics)" if coupled
                              else "computed and reported, not fed back into resistance"),
             "waves": waves_meta or None},
-        "solver": _solver_stats(all_sets, table, wall, jobs),
+        "solver": _solver_stats(all_sets, table, wall, jobs) | {"nlp": {
+            n: os.path.basename(_equilibrium(boat, n, waves_key, model).library or "sx") for n in names}},
     }
     return Polar(boat.name, table, all_sets, meta, solutions)
 
@@ -259,7 +273,8 @@ def _solve_rows(boat, names, tws_ms, twa_rad, beat, run, waves_key, seas, model,
 
 
 def _solver_stats(all_sets: pd.DataFrame, table: pd.DataFrame, wall: float, jobs: int) -> dict:
-    """The ``meta["solver"]`` block: solve counts, failures, median time and iterations per point."""
+    """The ``meta["solver"]`` block: solve counts, failures, median time and iterations per point (and,
+    added by the caller, ``nlp``: per sail set the compiled library's file name, or "sx")."""
     ok = all_sets[all_sets["status"] == "ok"]
     return {"points_solved": len(all_sets), "solves": int(all_sets["tries"].sum()), "failed_solves": int((all_sets["status"] != "ok").sum()),
             "failed_points": int((table["status"] != "ok").sum()),

@@ -540,6 +540,17 @@ def default_solve(boat: Boat, tws=None, twa=None, sail_sets=None, waves="boat", 
     return solve_polar(boat, tws, twa, sail_sets=sail_sets, jobs=1, waves=waves, model=model)
 
 
+def prepare_libraries(boat: Boat, waves="boat", model=None) -> None:
+    """Build (under the compile policy in force) the NLPs of every sail set of ``boat``, so that the
+    compiled libraries of its structure exist before the workers start: the variants of one structure
+    then all load them instead of each worker compiling the same library at once."""
+    from vpp.solve import solve_polar
+    from vpp.util.units import KNOT
+
+    solve_polar(boat, [boat.conditions.tws[0] / KNOT], [90.0], beat=False, run=False, jobs=1, waves=waves,
+                model=model)
+
+
 def solve_variant(solve: SolveFn, boat: Boat, tws, twa, sail_sets) -> Polar:
     """The task a worker runs: one variant's polar (module level, so it pickles by reference)."""
     return solve(boat, tws, twa, sail_sets)

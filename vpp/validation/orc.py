@@ -77,7 +77,7 @@ def solve_certificate(idx: int, record: dict, mhash: str, tws_kn=TWS_KN, model=N
         for p in pts:
             p |= {"status": "not solved", "our_speed_kn": math.nan, "our_vmg_kn": math.nan}
     finally:
-        sweep._equilibrium.cache_clear()  # each boat builds its own NLPs; do not keep them all
+        sweep.clear_built_nlps()  # each boat builds its own NLPs; do not keep them all
         sweep._waves_term.cache_clear()
     res["rows"] = pts
     res["seconds"] = time.perf_counter() - t0
