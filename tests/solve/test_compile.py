@@ -157,3 +157,25 @@ def test_a_failing_compiler_or_an_unwritable_cache_fall_back_to_sx(cache, monkey
     monkeypatch.setenv("VPP_CACHE_DIR", str(blocker / "cache"))  # under a file: cannot be created
     with cc.compile_policy("always"), pytest.warns(RuntimeWarning, match="cannot store the compiled NLP"):
         assert build_equilibrium(YD41, YD41.sail_set("upwind")).library is None
+
+
+@needs_compiler
+def test_compare_compiles_each_structure_once_for_both_boats(cache, tmp_path):
+    """``vpp compare --compile`` of the YD-41 and a bigger-rigged copy: the two boats share the two
+    libraries of their three sail sets; ``--no-compile`` leaves the cache alone."""
+    from click.testing import CliRunner
+
+    from vpp.cli import main
+
+    cfg = Path(__file__).resolve().parents[2] / "configs" / "yd41.yaml"
+    other = tmp_path / "yd41_tall.yaml"
+    other.write_text(cfg.read_text().replace("  P: 16.60", "  P: 17.20", 1))
+    assert other.read_text() != cfg.read_text()
+    args = ["compare", str(cfg), str(other), "--tws", "10", "--twa", "90,135", "--jobs", "1", "--quiet",
+            "--out", str(tmp_path / "cmp")]
+    r = CliRunner().invoke(main, [*args, "--no-compile"])
+    assert r.exit_code == 0, r.output
+    assert not cache.exists()
+    r = CliRunner().invoke(main, [*args, "--compile"])
+    assert r.exit_code == 0, r.output
+    assert len(list(cache.glob("vpp_nlp_*.so"))) == 2

@@ -6,7 +6,7 @@ import os
 
 import click
 
-from vpp.cli.options import model_from_cli, solve_options, waves_from_cli
+from vpp.cli.options import compile_option, compile_rule, model_from_cli, solve_options, waves_from_cli
 from vpp.cli.support import check_grid_size, check_output_dir, exit_for_failed_points, reporting_errors
 from vpp.errors import InputError
 from vpp.util.progress import progress_callback
@@ -20,9 +20,10 @@ from vpp.util.progress import progress_callback
               help="Output folder for comparison.csv and comparison.png.")
 @click.option("--jobs", default=None, type=click.IntRange(1, 256),
               help="Worker processes per polar. Default: all cores.")
+@compile_option
 @solve_options
 @reporting_errors
-def compare(boat_files, tws_text, twa_text, out_dir, jobs, quiet, force, waves_cli, model_pairs):
+def compare(boat_files, tws_text, twa_text, out_dir, jobs, compile_nlp, quiet, force, waves_cli, model_pairs):
     """Solve BOAT_FILES on the same grid and compare them with the first.
 
     Prints boat speed per TWS and TWA (beat and run: VMG and angle) with the difference in knots
@@ -52,9 +53,12 @@ def compare(boat_files, tws_text, twa_text, out_dir, jobs, quiet, force, waves_c
     jobs = jobs or os.cpu_count() or 1
     check_grid_size(len(tws or boats[0].conditions.tws), len(twa or boats[0].conditions.twa),
                     sum(len(b.sail_sets) for b in boats), jobs, force, quiet)
-    cmp = compare_boats(boats, labels, tws=tws, twa=twa, jobs=jobs,
-                        waves=waves_from_cli(waves_cli), model=model,
-                        progress=progress_callback(quiet, "solving", "boats"))
+    from vpp.solve.compile import compile_policy
+
+    with compile_policy(compile_rule(compile_nlp)):
+        cmp = compare_boats(boats, labels, tws=tws, twa=twa, jobs=jobs,
+                            waves=waves_from_cli(waves_cli), model=model,
+                            progress=progress_callback(quiet, "solving", "boats"))
     csv = atomic_write_text(out / "comparison.csv", comparison_csv_text(cmp.table))
     png = plot_comparison([p.table for p in cmp.polars], cmp.labels, out / "comparison.png")
     if not quiet:
