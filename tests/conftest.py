@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 
 import pytest
@@ -22,6 +23,19 @@ from vpp.boat import (
 
 ROOT = Path(__file__).resolve().parents[1]
 REFERENCE = ROOT.parent / "shared" / "reference"
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _private_library_cache(tmp_path_factory):
+    """The suite never loads the user's compiled NLPs (``~/.cache/vpp``, filled by ``make polar``): its
+    results must not depend on what was compiled before. Tests of the compiled path set their own folder."""
+    old = os.environ.get("VPP_CACHE_DIR")
+    os.environ["VPP_CACHE_DIR"] = str(tmp_path_factory.mktemp("vpp_cache"))
+    yield
+    if old is None:
+        os.environ.pop("VPP_CACHE_DIR", None)
+    else:
+        os.environ["VPP_CACHE_DIR"] = old
 
 
 def reference(path: str) -> Path:
