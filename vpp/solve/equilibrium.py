@@ -187,17 +187,17 @@ def _trace(boat, sail_set, added_resistance, hydro_options, coupled, aero_option
     f = -(p[1] * v + p[2] * v * ca.cos(twa)) / SCALE[0] + REEF_TIE_BREAK * (1.0 - reef)
     pc = ca.vertcat(p, *curves.values())
     nlp = ca.Function("nlp", [xs, pc], [f, g], ["x", "p"], ["f", "g"])
+    coefficients = coefficient_values(curves)
     boat_parameters = np.zeros(0)
     if parametric:
         nlp, constants = lift_constants(nlp, pc.numel())
-        boat_parameters = np.concatenate([coefficient_values(curves), constants])
+        boat_parameters = np.concatenate([coefficients, constants])
     names = tuple(named)
     column = ca.vertcat(*[named[n] if isinstance(named[n], ca.SX) else ca.SX(named[n]) for n in names])
     scaled = ca.Function("outputs_scaled", [xs, pc], [column])
     # the reported quantities from the same trace, taking the physical x and (tws, hs, tp)
     xp, tws, hs, tp = ca.SX.sym("x", NX), ca.SX.sym("tws"), ca.SX.sym("hs"), ca.SX.sym("tp")
-    coefficients = ca.DM(coefficient_values(curves)) if curves else ca.DM(0, 1)
-    arg = ca.vertcat(tws, 0, 0, hs, tp, coefficients)
+    arg = ca.vertcat(tws, 0, 0, hs, tp, ca.DM(coefficients))
     out = ca.Function("outputs", [xp, tws, hs, tp], [scaled(xp / ca.DM(SCALE), arg)])
     return nlp, out, names, int(g.numel()), boat_parameters
 

@@ -69,17 +69,17 @@ def lift_constants(f: ca.Function, n_p: int) -> tuple[ca.Function, np.ndarray]:
         if op == ca.OP_OUTPUT:
             outs[i_out[0]][i_out[1]] = read(i_in[0])
             continue
-        if op == ca.OP_INPUT:
-            args = []
-        elif op == ca.OP_CONSTPOW:  # the exponent stays a number
+        if op == ca.OP_INPUT:  # instruction_input is (input, nonzero) here, not work slots
+            number.pop(i_out[0], None)
+            w[i_out[0]] = ins[i_in[0]].nz[i_in[1]]
+            continue
+        if op == ca.OP_CONSTPOW:  # the exponent stays a number
             args = [read(i_in[0]), ca.SX(number[i_in[1]])]
         else:
             args = [read(i) for i in i_in]
         for slot in i_out:
             number.pop(slot, None)
-        if op == ca.OP_INPUT:
-            w[i_out[0]] = ins[i_in[0]].nz[i_in[1]]
-        elif op == ca.OP_CALL:
+        if op == ca.OP_CALL:
             _call(calls[k], args, i_out, w)
         elif len(args) == 1:
             w[i_out[0]] = ca.SX.unary(op, args[0])
