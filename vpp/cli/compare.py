@@ -34,6 +34,7 @@ def compare(boat_files, tws_text, twa_text, out_dir, jobs, compile_nlp, quiet, f
     from vpp.cli.options import parse_grid
     from vpp.config import load_boat
     from vpp.io.atomic import atomic_write_text
+    from vpp.solve.compile import compile_policy
     from vpp.studies.compare import (
         compare_boats,
         comparison_csv_text,
@@ -53,8 +54,6 @@ def compare(boat_files, tws_text, twa_text, out_dir, jobs, compile_nlp, quiet, f
     jobs = jobs or os.cpu_count() or 1
     check_grid_size(len(tws or boats[0].conditions.tws), len(twa or boats[0].conditions.twa),
                     sum(len(b.sail_sets) for b in boats), jobs, force, quiet)
-    from vpp.solve.compile import compile_policy
-
     with compile_policy(compile_rule(compile_nlp)):
         cmp = compare_boats(boats, labels, tws=tws, twa=twa, jobs=jobs,
                             waves=waves_from_cli(waves_cli), model=model,
