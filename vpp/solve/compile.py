@@ -13,8 +13,11 @@ The compiled NLP is the *lifted* one (:mod:`vpp.solve.lift`): the boat's numbers
 library serves every boat of one structure (the same sail set kinds and coefficient sets, model
 options and table grids), e.g. every variant of a batch, which then compiles once per installation.
 
+Each library also holds :file:`ipm.c`, a small dense interior-point solver that calls the generated
+functions directly (:mod:`vpp.solve.ipm`), so that a solve need not pay IPOPT's fixed cost per call.
+
 The cache (``$VPP_CACHE_DIR``, default ``~/.cache/vpp``) holds one shared library per structure, named by
-the SHA-256 of the lifted NLP function's generated C source, the model-source hash
+the SHA-256 of the lifted NLP function's generated C source, the solver's source, the model-source hash
 (:func:`vpp.model_options.model_source_hash`), the CasADi version and the compiler flags. A library is
 written to a temporary name and renamed, so a concurrent or interrupted build never leaves a half
 library under the cache name. Without a C compiler (``$CC``, ``gcc`` or ``cc`` on the PATH) the SX
@@ -37,7 +40,8 @@ import casadi as ca
 from vpp.errors import InputError
 
 POLICIES = ("auto", "always", "never")  #: use cached libraries / also build missing ones / SX only
-CFLAGS = ("-O1", "-fPIC", "-shared")
+CFLAGS = ("-O1", "-fPIC", "-shared", "-Wl,-Bsymbolic")  # -Bsymbolic: ipm.c calls its own library's functions
+IPM_SOURCE = Path(__file__).with_name("ipm.c")  #: the interior-point solver compiled into every library
 _policy: str | None = None  # set by compile_policy(); None: $VPP_COMPILE, else "auto"
 
 
@@ -87,7 +91,7 @@ def library_key(nlp: ca.Function, model_hash: str) -> str:
     gen = ca.CodeGenerator("vpp_nlp_key")
     gen.add(nlp)
     h = hashlib.sha256(gen.dump().encode())
-    for part in (model_hash, ca.__version__, " ".join(CFLAGS)):
+    for part in (model_hash, ca.__version__, " ".join(CFLAGS), IPM_SOURCE.read_text()):
         h.update(b"\0" + part.encode())
     return h.hexdigest()[:24]
 
@@ -124,7 +128,8 @@ def build_library(solver: ca.Function, key: str) -> Path | None:
             finally:
                 os.chdir(cwd)
             lib = Path(tmp) / final.name
-            r = subprocess.run([cc, *CFLAGS, str(src), "-o", str(lib), "-lm"], capture_output=True, text=True)
+            r = subprocess.run([cc, *CFLAGS, str(src), str(IPM_SOURCE), "-o", str(lib), "-lm"], capture_output=True,
+                               text=True)
             if r.returncode != 0:
                 why = (r.stderr.strip().splitlines() or [f"exit {r.returncode}"])[-1]
                 warnings.warn(f"{cc} could not compile the NLP ({why}); using CasADi's SX virtual machine",

@@ -38,6 +38,8 @@ from __future__ import annotations
 
 import contextlib
 import functools
+import os
+import time
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
@@ -52,6 +54,7 @@ from vpp.hydro.forces import hydro_forces
 from vpp.hydro.hydrostatics import righting_moment, trim_and_sinkage, trim_moment
 from vpp.model_options import ModelOptions
 from vpp.solve.chatter import NAN_NOTE, captured_casadi_warnings
+from vpp.solve.ipm import CompiledIpm
 from vpp.solve.lift import lift_constants
 from vpp.solve.variables import INDEX, NX, SCALE
 
@@ -93,6 +96,9 @@ class Equilibrium:
     library: str | None = None  #: the compiled NLP it runs on (None: CasADi's SX virtual machine)
     #: the boat's numbers the compiled NLP takes after the five solve parameters (empty on SX)
     boat_parameters: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    #: the library's own interior-point solver, tried before IPOPT (:mod:`vpp.solve.ipm`; None on SX)
+    ipm: CompiledIpm | None = None
+    max_iter: int = IPOPT_COMMON["ipopt.max_iter"]  #: the iteration limit of ``solver_cold``/``solver_warm``
 
     def parameters(self, tws: float, weights: tuple[float, float], sea: tuple[float, float] = (0.0, 1.0)):
         """The NLP's parameter vector: (tws [m/s], w_speed, w_vmg, hs [m], tp [s]) and the boat's numbers."""
@@ -160,14 +166,28 @@ def build_equilibrium(boat: Boat, sail_set: SailSet, *, added_resistance: Callab
     trace = functools.partial(_trace, boat, sail_set, added_resistance, hydro_options, model.coupled,
                               model.aero_keywords())
     compiled = _compiled(trace)
+    ipm = None
     if compiled is not None:
         (cold, warm, library), (nlp, out, names, n_g, boat_parameters) = compiled
+        ipm = _library_ipm(library, n_g)
     else:
         nlp, out, names, n_g, boat_parameters = trace(parametric=False)
         cold = ca.nlpsol("vpp_cold", "ipopt", nlp, IPOPT_COMMON)
         warm = ca.nlpsol("vpp_warm", "ipopt", nlp, IPOPT_COMMON | IPOPT_WARM | shared_derivatives(cold))
         library = None
-    return Equilibrium(boat, sail_set, cold, warm, out, names, n_g, model.coupled, model, library, boat_parameters)
+    return Equilibrium(boat, sail_set, cold, warm, out, names, n_g, model.coupled, model, library, boat_parameters,
+                       ipm)
+
+
+def _library_ipm(library: str, n_g: int) -> CompiledIpm | None:
+    """The interior-point solver of a compiled library; None (IPOPT alone) if it cannot be loaded, or
+    when ``$VPP_IPM`` is ``0`` (to compare the two)."""
+    if os.environ.get("VPP_IPM", "1") == "0":
+        return None
+    try:
+        return CompiledIpm(library, NX, n_g)
+    except (OSError, AttributeError):
+        return None
 
 
 def _trace(boat, sail_set, added_resistance, hydro_options, coupled, aero_options, *, parametric: bool):
@@ -261,6 +281,8 @@ def solve_point(eq: Equilibrium, tws: float, weights: tuple[float, float], lbx, 
     if warm is not None and warm.lam_x is not None:
         args |= {"x0": np.clip(warm.x, lbx, ubx) / SCALE, "lam_x0": warm.lam_x, "lam_g0": warm.lam_g}
         solver = eq.solver_warm
+    if eq.ipm is not None and (s := _ipm_solve(eq.ipm, args, lbx, ubx, eq.max_iter)) is not None:
+        return s
     with captured_casadi_warnings() as chatter:  # NaN warnings: once in the status, not hundreds of lines
         r = solver(**args)
     st = solver.stats()
@@ -272,6 +294,18 @@ def solve_point(eq: Equilibrium, tws: float, weights: tuple[float, float], lbx, 
     return Solution(x=x, success=ok, status=status, iterations=int(st.get("iter_count", -1)),
                     lam_x=np.asarray(r["lam_x"]).ravel(), lam_g=np.asarray(r["lam_g"]).ravel(),
                     seconds=float(st.get("t_wall_total", 0.0)))
+
+
+def _ipm_solve(ipm: CompiledIpm, args: dict, lbx, ubx, max_iter: int) -> Solution | None:
+    """The compiled interior-point solver from IPOPT's arguments; None where it finds no solution (the
+    caller then runs IPOPT from the same start)."""
+    t0 = time.perf_counter()
+    r = ipm(args["x0"], args["p"], args["lbx"], args["ubx"], args.get("lam_x0"), args.get("lam_g0"), max_iter=max_iter)
+    x = np.clip(r.x * SCALE, lbx, ubx)
+    if not (r.success and np.all(np.isfinite(x))):
+        return None
+    return Solution(x=x, success=True, status=r.status, iterations=r.iterations, lam_x=r.lam_x, lam_g=r.lam_g,
+                    seconds=time.perf_counter() - t0)
 
 
 def evaluate_outputs(eq: Equilibrium, x: np.ndarray, tws: float, sea: tuple[float, float] = (0.0, 1.0)) -> dict:

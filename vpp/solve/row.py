@@ -100,7 +100,8 @@ def capped(eq: Equilibrium) -> Equilibrium:
     c = getattr(eq, "_capped", None)
     if c is None or c[0] != ITERATION_CAP:
         c = (ITERATION_CAP, replace(eq, solver_cold=_capped_solver(eq.solver_cold, {}),
-                                    solver_warm=_capped_solver(eq.solver_warm, IPOPT_WARM)))
+                                    solver_warm=_capped_solver(eq.solver_warm, IPOPT_WARM),
+                                    max_iter=min(ITERATION_CAP, eq.max_iter)))
         eq._capped = c
     return c[1]
 
