@@ -118,21 +118,21 @@ def _chunks(tws_ms: Sequence[float]) -> list[list[float]]:
 
 def _best(all_sets: pd.DataFrame) -> pd.DataFrame:
     """The fastest set per grid point, the best-VMG set for beat and run; failures where none converged.
-    The index is that of the ``all_sets`` row each came from."""
-    rows = []
-    for (_tws, point), grp in all_sets.groupby(["tws_kn", "point"], sort=False):
-        if point == "grid":
-            for _twa, g2 in grp.groupby("twa_deg", sort=False):
-                ok = g2[g2["status"] == "ok"]
-                rows.append(ok.loc[ok["boat_speed_kn"].idxmax()] if len(ok) else _failed(g2))
-        else:
-            ok = grp[grp["status"] == "ok"]
-            rows.append(ok.loc[ok["vmg_kn"].idxmax()] if len(ok) else _failed(grp))
-    best = pd.DataFrame(rows)
+    The index is that of the ``all_sets`` row each came from. Ties go to the first row, as ``idxmax``."""
+    grid = all_sets["point"] == "grid"
+    keyed = all_sets.assign(_twa=all_sets["twa_deg"].where(grid, -1.0),
+                            _score=all_sets["boat_speed_kn"].where(grid, all_sets["vmg_kn"]))
+    keys = ["tws_kn", "point", "_twa"]
+    ok = keyed[keyed["status"] == "ok"]
+    won = ok.sort_values("_score", ascending=False, kind="stable").drop_duplicates(keys)
+    solved = pd.MultiIndex.from_frame(won[keys])
+    lost = keyed[~pd.MultiIndex.from_frame(keyed[keys]).isin(solved)]
+    rows = [_failed(grp) for _, grp in lost.groupby(keys, sort=False)]
+    best = pd.concat([won, pd.DataFrame(rows)]) if rows else won
     order = {"beat": 0, "grid": 1, "run": 2}
-    best["_o"] = best["point"].map(order)
-    best = best.sort_values(["tws_kn", "_o", "twa_deg"], kind="stable").drop(columns="_o")
-    return best
+    best = best.assign(_o=best["point"].map(order))
+    best = best.sort_values(["tws_kn", "_o", "twa_deg"], kind="stable")
+    return best.drop(columns=["_o", "_twa", "_score"])
 
 
 #: IPOPT's word that no point satisfies the balances within the bounds (speed above its floor among them)
