@@ -216,14 +216,14 @@ MODEL_SOURCES = ("hydro", "aero", "solve", "waves", "data")
 
 @functools.cache
 def model_source_hash() -> str:
-    """SHA-256 (first 16 hex digits) over the installed model, table and solver sources (``.py`` and
-    ``.csv`` under :data:`MODEL_SOURCES`, by relative path and content), so a result cached under one
-    hash was computed by exactly these sources."""
+    """SHA-256 (first 16 hex digits) over the installed model, table and solver sources (``.py``,
+    ``.csv`` and the compiled solver's ``.c`` under :data:`MODEL_SOURCES`, by relative path and
+    content), so a result cached under one hash was computed by exactly these sources."""
     root = Path(__file__).resolve().parent
     h = hashlib.sha256()
     for sub in MODEL_SOURCES:
         for f in sorted((root / sub).rglob("*")):
-            if f.is_file() and f.suffix in (".py", ".csv") and "__pycache__" not in f.parts:
+            if f.is_file() and f.suffix in (".py", ".csv", ".c") and "__pycache__" not in f.parts:
                 h.update(f.relative_to(root).as_posix().encode())
                 h.update(b"\0")
                 h.update(f.read_bytes())

@@ -60,7 +60,9 @@ def test_compiled_solver_is_cached_and_gives_the_sx_iterates(cache):
     # the same graph in C: same iterates to rounding, same iteration count
     assert c.iterations == sx.iterations
     np.testing.assert_allclose(c.x, sx.x, rtol=1e-9, atol=1e-12)
-    assert [p.name for p in cache.iterdir()] == [Path(eq.library).name]  # no build leftovers
+    # no build leftovers: the library and the boat's trace record (vpp/solve/trace_cache.py)
+    assert sorted(p.suffix for p in cache.iterdir()) == [".npz", ".so"]
+    assert Path(eq.library).name in [p.name for p in cache.iterdir()]
 
 
 @needs_compiler

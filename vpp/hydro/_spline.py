@@ -69,10 +69,15 @@ def _parametric(name: str, grid: tuple[float, ...]) -> ca.Function:
 
 
 @functools.cache
+def _collocation(grid: tuple[float, ...]) -> np.ndarray:
+    """The B-spline collocation matrix of :func:`_not_a_knot` knots at ``grid`` (one per table grid)."""
+    return np.array(ca.bspline_dual(list(grid), [_not_a_knot(grid)], [3]))
+
+
+@functools.cache
 def _coefficients(grid: tuple[float, ...], values: tuple[float, ...]) -> ca.DM:
     """The coefficients on :func:`_not_a_knot` knots that interpolate ``values`` at ``grid``."""
-    collocation = np.array(ca.bspline_dual(list(grid), [_not_a_knot(grid)], [3]))
-    return ca.DM(np.linalg.solve(collocation, np.asarray(values)))
+    return ca.DM(np.linalg.solve(_collocation(grid), np.asarray(values)))
 
 
 def _curve(name: str, grid: tuple[float, ...], values: tuple[float, ...], x):

@@ -2,9 +2,11 @@
 
 CasADi evaluates an SX graph in a virtual machine. The same graph written out as C
 (``nlpsol.generate_dependencies``: the objective, residuals, their gradient, Jacobian and the
-Lagrangian Hessian) and compiled at -O1 runs IPOPT's function evaluations about twice as fast
-(measured on the YD-41: 0.43 against 1.0 ms per IPOPT iteration, identical iterates). Compiling one
-sail set's NLP costs 5-15 s of gcc time, many times what one polar's solves save, so a library is
+Lagrangian Hessian) and compiled runs IPOPT's function evaluations about twice as fast (measured on
+the YD-41 at -O1: 0.43 against 1.0 ms per IPOPT iteration, identical iterates); -O2 takes the
+compiled interior-point solver's peer-grid solve from 0.64-0.74 to 0.56-0.57 s (interleaved runs,
+``benchmarks/README.md``) for gcc times within the noise of -O1's. Compiling one sail set's NLP
+costs 10-20 s of gcc time, many times what one polar's solves save, so a library is
 built only on request (:func:`compile_policy` ``"always"``, ``vpp polar --compile``) and then used by
 every later run that builds the same graph (policy ``"auto"``, the default). ``"never"`` keeps the
 SX virtual machine.
@@ -40,7 +42,7 @@ import casadi as ca
 from vpp.errors import InputError
 
 POLICIES = ("auto", "always", "never")  #: use cached libraries / also build missing ones / SX only
-CFLAGS = ("-O1", "-fPIC", "-shared", "-Wl,-Bsymbolic")  # -Bsymbolic: ipm.c calls its own library's functions
+CFLAGS = ("-O2", "-fPIC", "-shared", "-Wl,-Bsymbolic")  # -Bsymbolic: ipm.c calls its own library's functions
 IPM_SOURCE = Path(__file__).with_name("ipm.c")  #: the interior-point solver compiled into every library
 _policy: str | None = None  # set by compile_policy(); None: $VPP_COMPILE, else "auto"
 

@@ -165,7 +165,8 @@ def build_equilibrium(boat: Boat, sail_set: SailSet, *, added_resistance: Callab
     hydro_options = model.hydro_keywords() | (hydro_options or {})
     trace = functools.partial(_trace, boat, sail_set, added_resistance, hydro_options, model.coupled,
                               model.aero_keywords())
-    compiled = _compiled(trace)
+    calm = added_resistance is None  # a trace is cached by what it reads: numbers, not the wave term's function
+    compiled = _compiled(trace, (boat, sail_set, hydro_options, model.coupled, model.aero_keywords()) if calm else None)
     ipm = None
     if compiled is not None:
         (cold, warm, library), (nlp, out, names, n_g, boat_parameters) = compiled
@@ -222,30 +223,46 @@ def _trace(boat, sail_set, added_resistance, hydro_options, coupled, aero_option
     return nlp, out, names, int(g.numel()), boat_parameters
 
 
-def _compiled(trace: Callable):
+def _compiled(trace: Callable, trace_inputs: tuple | None = None):
     """The solvers on a compiled library of the parametric NLP, following
     :func:`vpp.solve.compile.policy`: ``((cold, warm, library path), trace(parametric=True))``, or None
     when the SX virtual machine is to be used (policy, no library and none to be built, no compiler,
-    or a library that does not load). Both solvers share the library's derivative functions."""
+    or a library that does not load). Both solvers share the library's derivative functions.
+
+    ``trace_inputs``: what the trace reads, to find it in :mod:`vpp.solve.trace_cache` (None: trace);
+    on a hit the NLP itself is not traced and its place in the returned tuple is None."""
     from vpp.model_options import model_source_hash
     from vpp.solve import compile as cc
+    from vpp.solve import trace_cache
 
     rule = cc.policy()
     if not (rule == "always" or (rule == "auto" and cc.any_cached())):
         return None
+    tkey = trace_cache.trace_key(trace_inputs) if trace_inputs is not None else None
+    known = trace_cache.load(tkey) if tkey is not None else None
+    if known is not None and (lib := cc.cached_library(known.library_key)) is not None:
+        solvers = _solvers(lib)
+        if solvers is not None:
+            return solvers, (None, known.outputs, known.names, known.n_g, known.boat_parameters)
     traced = trace(parametric=True)
     key = cc.library_key(traced[0], model_source_hash())
     lib = cc.cached_library(key)
     if lib is None and rule == "always":
         lib = cc.build_library(ca.nlpsol("vpp_cold", "ipopt", traced[0], IPOPT_COMMON), key)
-    if lib is None:
-        return None
+    solvers = _solvers(lib) if lib is not None else None
+    if solvers is not None and tkey is not None:
+        trace_cache.store(tkey, trace_cache.Traced(key, *traced[1:]))
+    return (solvers, traced) if solvers is not None else None
+
+
+def _solvers(lib):
+    """(cold, warm, path) IPOPT solvers on the library ``lib``; None (with a warning) if it does not load."""
     try:
         return (ca.nlpsol("vpp_cold", "ipopt", str(lib), IPOPT_COMMON),
-                ca.nlpsol("vpp_warm", "ipopt", str(lib), IPOPT_COMMON | IPOPT_WARM), str(lib)), traced
+                ca.nlpsol("vpp_warm", "ipopt", str(lib), IPOPT_COMMON | IPOPT_WARM), str(lib))
     except RuntimeError as e:  # e.g. truncated, or built for another platform: solve on SX, say so
         warnings.warn(f"{lib}: cannot load this compiled NLP ({str(e).splitlines()[0]}); delete it to "
-                      "rebuild. Using CasADi's SX virtual machine", RuntimeWarning, stacklevel=3)
+                      "rebuild. Using CasADi's SX virtual machine", RuntimeWarning, stacklevel=4)
         return None
 
 
@@ -297,14 +314,16 @@ def solve_point(eq: Equilibrium, tws: float, weights: tuple[float, float], lbx, 
 
 
 def _ipm_solve(ipm: CompiledIpm, args: dict, lbx, ubx, max_iter: int) -> Solution | None:
-    """The compiled interior-point solver from IPOPT's arguments; None where it finds no solution (the
-    caller then runs IPOPT from the same start)."""
+    """The compiled interior-point solver from IPOPT's arguments. None where it gives up for want of
+    what it leaves out (restoration phase and the like): the caller then runs IPOPT from the same start.
+    Out of iterations it is a failed solve as IPOPT's would be, since it follows IPOPT's iterates."""
     t0 = time.perf_counter()
     r = ipm(args["x0"], args["p"], args["lbx"], args["ubx"], args.get("lam_x0"), args.get("lam_g0"), max_iter=max_iter)
     x = np.clip(r.x * SCALE, lbx, ubx)
-    if not (r.success and np.all(np.isfinite(x))):
+    ran_out = r.status == "Maximum_Iterations_Exceeded"
+    if not ((r.success or ran_out) and np.all(np.isfinite(x))):
         return None
-    return Solution(x=x, success=True, status=r.status, iterations=r.iterations, lam_x=r.lam_x, lam_g=r.lam_g,
+    return Solution(x=x, success=r.success, status=r.status, iterations=r.iterations, lam_x=r.lam_x, lam_g=r.lam_g,
                     seconds=time.perf_counter() - t0)
 
 

@@ -1,0 +1,75 @@
+"""A boat's trace for the compiled path, kept beside the libraries so that a warm run need not trace.
+
+Tracing, lifting and keying one sail set's NLP takes 0.07-0.1 s (the YD-41's three: 0.25-0.35 s of a
+2 s ``vpp polar``). What the compiled path keeps of a trace is small: the library key, the boat's
+parameter vector, the outputs function (serialised) and its names. They are stored under a key over
+everything the trace reads (the boat, the sail set, the model options: pickled) and everything the
+library key covers (model sources, CasADi version, compiler flags, solver source), in
+``vpp_trace_<key>.npz``, written atomically. A record that is missing, unreadable or names a library
+that is not in the cache is a miss: the boat is traced as before. Calm water only (the wave term is a
+function of its own precomputation, not a number this key could cover).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import pickle
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from vpp.io.atomic import atomic_write_bytes
+
+
+@dataclass
+class Traced:
+    """The parts of a trace the compiled path uses."""
+
+    library_key: str
+    outputs: ca.Function
+    names: tuple[str, ...]
+    n_g: int
+    boat_parameters: np.ndarray
+
+
+def trace_key(parts: tuple) -> str | None:
+    """Key of a trace's inputs ``parts`` (with the library key's own parts); None if they cannot be pickled."""
+    from vpp.model_options import model_source_hash
+    from vpp.solve import compile as cc
+
+    try:
+        h = hashlib.sha256(pickle.dumps(parts, protocol=4))
+    except (pickle.PicklingError, TypeError, AttributeError):
+        return None
+    for part in (model_source_hash(), ca.__version__, " ".join(cc.CFLAGS), cc.IPM_SOURCE.read_text()):
+        h.update(b"\0" + part.encode())
+    return h.hexdigest()[:24]
+
+
+def _path(key: str):
+    from vpp.solve import compile as cc
+
+    return cc.cache_dir() / f"vpp_trace_{key}.npz"
+
+
+def load(key: str) -> Traced | None:
+    """The stored trace under ``key``, or None (not stored, or unreadable)."""
+    try:
+        with np.load(_path(key), allow_pickle=False) as z:
+            return Traced(str(z["library_key"]), ca.Function.deserialize(z["outputs"].tobytes().decode()),
+                          tuple(str(n) for n in z["names"]), int(z["n_g"]), np.array(z["boat_parameters"]))
+    except (OSError, KeyError, ValueError, RuntimeError):
+        return None
+
+
+def store(key: str, traced: Traced) -> None:
+    """Store ``traced`` under ``key``; a cache that cannot be written only costs the next run a trace."""
+    buf = io.BytesIO()
+    np.savez(buf, library_key=traced.library_key, outputs=np.frombuffer(traced.outputs.serialize().encode(), np.uint8),
+             names=np.array(traced.names), n_g=traced.n_g, boat_parameters=traced.boat_parameters)
+    try:
+        atomic_write_bytes(_path(key), buf.getvalue())
+    except OSError:
+        pass
