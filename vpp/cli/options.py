@@ -69,7 +69,7 @@ def compile_option(fn):
     """Add --compile/--no-compile (``compile_nlp``: True, False or None; see :func:`compile_rule`)."""
     return click.option(
         "--compile/--no-compile", "compile_nlp", default=None,
-        help="--compile: build the C library of each NLP structure where none is cached (5-15 s of gcc per "
+        help="--compile: build the C library of each NLP structure where none is cached (10-20 s of gcc per "
              "sail-set structure, once per installation: every boat and variant of that structure then "
              "loads it). --no-compile: CasADi's virtual machine only. Default: use cached libraries "
              "(env VPP_COMPILE=auto|always|never).")(fn)

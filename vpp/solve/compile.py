@@ -19,8 +19,9 @@ Each library also holds :file:`ipm.c`, a small dense interior-point solver that 
 functions directly (:mod:`vpp.solve.ipm`), so that a solve need not pay IPOPT's fixed cost per call.
 
 The cache (``$VPP_CACHE_DIR``, default ``~/.cache/vpp``) holds one shared library per structure, named by
-the SHA-256 of the lifted NLP function's generated C source, the solver's source, the model-source hash
-(:func:`vpp.model_options.model_source_hash`), the CasADi version and the compiler flags. A library is
+the SHA-256 of the lifted NLP function's generated C source, the model-source hash
+(:func:`vpp.model_options.model_source_hash`, which covers the solver's source), the CasADi version and
+the compiler flags. A library is
 written to a temporary name and renamed, so a concurrent or interrupted build never leaves a half
 library under the cache name. Without a C compiler (``$CC``, ``gcc`` or ``cc`` on the PATH) the SX
 virtual machine is used.
@@ -93,9 +94,15 @@ def library_key(nlp: ca.Function, model_hash: str) -> str:
     gen = ca.CodeGenerator("vpp_nlp_key")
     gen.add(nlp)
     h = hashlib.sha256(gen.dump().encode())
-    for part in (model_hash, ca.__version__, " ".join(CFLAGS), IPM_SOURCE.read_text()):
+    for part in build_identity(model_hash):
         h.update(b"\0" + part.encode())
     return h.hexdigest()[:24]
+
+
+def build_identity(model_hash: str) -> tuple[str, ...]:
+    """What decides a library besides its graph: the model-source hash (which covers :data:`IPM_SOURCE`,
+    a ``.c`` under ``vpp/solve``), the CasADi version and :data:`CFLAGS`."""
+    return model_hash, ca.__version__, " ".join(CFLAGS)
 
 
 def any_cached() -> bool:

@@ -163,10 +163,10 @@ def build_equilibrium(boat: Boat, sail_set: SailSet, *, added_resistance: Callab
     if coupled is not None:
         model = replace(model, coupled=coupled)
     hydro_options = model.hydro_keywords() | (hydro_options or {})
-    trace = functools.partial(_trace, boat, sail_set, added_resistance, hydro_options, model.coupled,
-                              model.aero_keywords())
+    reads = (boat, sail_set, hydro_options, model.coupled, model.aero_keywords())  # what the trace reads
+    trace = functools.partial(_trace, boat, sail_set, added_resistance, *reads[2:])
     calm = added_resistance is None  # a trace is cached by what it reads: numbers, not the wave term's function
-    compiled = _compiled(trace, (boat, sail_set, hydro_options, model.coupled, model.aero_keywords()) if calm else None)
+    compiled = _compiled(trace, reads if calm else None)
     ipm = None
     if compiled is not None:
         (cold, warm, library), (nlp, out, names, n_g, boat_parameters) = compiled

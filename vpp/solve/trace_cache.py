@@ -4,7 +4,7 @@ Tracing, lifting and keying one sail set's NLP takes 0.07-0.1 s (the YD-41's thr
 2 s ``vpp polar``). What the compiled path keeps of a trace is small: the library key, the boat's
 parameter vector, the outputs function (serialised) and its names. They are stored under a key over
 everything the trace reads (the boat, the sail set, the model options: pickled) and everything the
-library key covers (model sources, CasADi version, compiler flags, solver source), in
+library key covers (model and solver sources, CasADi version, compiler flags), in
 ``vpp_trace_<key>.npz``, written atomically. A record that is missing, unreadable or names a library
 that is not in the cache is a miss: the boat is traced as before. Calm water only (the wave term is a
 function of its own precomputation, not a number this key could cover).
@@ -35,7 +35,8 @@ class Traced:
 
 
 def trace_key(parts: tuple) -> str | None:
-    """Key of a trace's inputs ``parts`` (with the library key's own parts); None if they cannot be pickled."""
+    """Key of a trace's inputs ``parts`` (with :func:`vpp.solve.compile.build_identity`, as the library
+    key); None if they cannot be pickled."""
     from vpp.model_options import model_source_hash
     from vpp.solve import compile as cc
 
@@ -43,7 +44,7 @@ def trace_key(parts: tuple) -> str | None:
         h = hashlib.sha256(pickle.dumps(parts, protocol=4))
     except (pickle.PicklingError, TypeError, AttributeError):
         return None
-    for part in (model_source_hash(), ca.__version__, " ".join(cc.CFLAGS), cc.IPM_SOURCE.read_text()):
+    for part in cc.build_identity(model_source_hash()):
         h.update(b"\0" + part.encode())
     return h.hexdigest()[:24]
 
