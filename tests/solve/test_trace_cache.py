@@ -11,7 +11,7 @@ import pytest
 
 import vpp
 from vpp.solve import compile as cc
-from vpp.solve import equilibrium
+from vpp.solve import equilibrium, trace_cache
 from vpp.solve.equilibrium import build_equilibrium, evaluate_outputs, solve_point
 from vpp.solve.variables import bounds, initial_guess
 from vpp.util.units import DEG, KNOT
@@ -91,3 +91,16 @@ def test_no_record_with_a_wave_term(cache):
         eq = build_equilibrium(YD41, SET, added_resistance=lambda v, twa, hs, tp: 0.0 * v)
     assert eq.library is not None
     assert not list(cache.glob("vpp_trace_*.npz"))
+
+
+def test_only_the_newest_records_are_kept(cache, monkeypatch):
+    """A batch traces every variant once: the folder keeps the newest MAX_RECORDS, not one per variant."""
+    monkeypatch.setattr(trace_cache, "MAX_RECORDS", 2)
+    with cc.compile_policy("always"):
+        for k in range(4):
+            var = dataclasses.replace(YD41, rig=dataclasses.replace(YD41.rig, P=YD41.rig.P * (1 + 0.01 * k)))
+            build_equilibrium(var, SET)
+    assert len(list(cache.glob("vpp_trace_*.npz"))) == 2
+    _no_trace(monkeypatch)
+    with cc.compile_policy("auto"):  # the last design's record is among the kept ones
+        assert build_equilibrium(var, SET).library is not None
