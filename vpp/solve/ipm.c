@@ -362,6 +362,14 @@ static int system_prepare(const Space *s, const Iterate *it, real mu, real tau, 
     return householder_qr(nf, m, A, k->Q, k->R);
 }
 
+/* R b' = b in place, R the m x m upper triangle of the QR of J^T */
+static void upper_solve(const real *R, real *b) {
+    for (int j = m - 1; j >= 0; j--) {
+        for (int q = j + 1; q < m; q++) b[j] -= R[j * m + q] * b[q];
+        b[j] /= R[j * m + j];
+    }
+}
+
 /* the reduced Hessian Z^T W Z and its right-hand side -Z^T (grad_phi + W Y py); 1 if not positive definite */
 static int reduced_solve(const System *k, const real *W, const real *py, real *pz) {
     int nf = k->nf, p = k->p;
@@ -418,11 +426,8 @@ static int system_solve(const System *k, const Space *s, const Iterate *it, cons
             r[j] -= k->Q[a * nf + j] * wdx;
         }
     }
-    for (int j = m - 1; j >= 0; j--) {
-        for (int q = j + 1; q < m; q++) r[j] -= k->R[j * m + q] * r[q];
-        r[j] /= k->R[j * m + j];
-        st->dy[j] = r[j] - it->y[j];
-    }
+    upper_solve(k->R, r);
+    for (int j = 0; j < m; j++) st->dy[j] = r[j] - it->y[j];
     for (int a = 0; a < nf; a++) {
         real mu = k->mu;
         st->dzl[a] = s->hl[a] ? mu / it->sl[a] - it->zl[a] - it->zl[a] / it->sl[a] * st->dx[a] : 0.0;
@@ -602,21 +607,16 @@ static real line_search(Space *s, const real *p, const Iterate *it, const System
 /* ---------------------------------------------------------------- the iteration */
 
 static void multipliers_least_squares(const Space *s, Iterate *it) {
-    int nf = s->nf;
-    real A[NMAX * MMAX], Q[NMAX * NMAX], R[MMAX * MMAX], r[MMAX], big = 0.0;
-    for (int a = 0; a < nf; a++)
-        for (int j = 0; j < m; j++) A[a * m + j] = it->Jf[j * nf + a];
+    System k; /* only its QR of J^T is used */
+    real r[MMAX], big = 0.0;
     memset(it->y, 0, sizeof(real) * m);
-    if (nf < m || householder_qr(nf, m, A, Q, R)) return;
+    if (system_prepare(s, it, 0.0, 0.99, &k)) return;
     for (int j = 0; j < m; j++) {
         r[j] = 0.0;
-        for (int a = 0; a < nf; a++) r[j] -= Q[a * nf + j] * (it->gf[a] - it->zl[a] + it->zu[a]);
+        for (int a = 0; a < s->nf; a++) r[j] -= k.Q[a * s->nf + j] * (it->gf[a] - it->zl[a] + it->zu[a]);
     }
-    for (int j = m - 1; j >= 0; j--) {
-        for (int q = j + 1; q < m; q++) r[j] -= R[j * m + q] * r[q];
-        r[j] /= R[j * m + j];
-        big = fmax(big, fabs(r[j]));
-    }
+    upper_solve(k.R, r);
+    for (int j = 0; j < m; j++) big = fmax(big, fabs(r[j]));
     if (big <= 1e3) memcpy(it->y, r, sizeof(real) * m);
 }
 
