@@ -47,13 +47,14 @@ MODEL_SOURCES = ("vpp/hydro", "vpp/aero", "vpp/solve", "vpp/waves", "vpp/data", 
 
 
 def model_hash() -> str:
-    """sha256 (12 hex) over the model, solver and importer sources."""
+    """sha256 (12 hex) over the model, solver and importer sources (with the compiled solver's ``.c``,
+    as :func:`vpp.model_options.model_source_hash`)."""
     h = hashlib.sha256()
     for src in MODEL_SOURCES:
         p = ROOT / src
         files = sorted(p.rglob("*")) if p.is_dir() else [p]
         for f in files:
-            if f.is_file() and f.suffix in (".py", ".csv") and "__pycache__" not in f.parts:
+            if f.is_file() and f.suffix in (".py", ".csv", ".c") and "__pycache__" not in f.parts:
                 h.update(str(f.relative_to(ROOT)).encode())
                 h.update(f.read_bytes())
     return h.hexdigest()[:12]
