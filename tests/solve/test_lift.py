@@ -13,8 +13,8 @@ import vpp
 from vpp.hydro import _spline
 from vpp.model_options import model_source_hash
 from vpp.solve import compile as cc
-from vpp.solve.equilibrium import _trace
-from vpp.solve.lift import lift_constants
+from vpp.solve.equilibrium import _trace, _trace_graph
+from vpp.solve.lift import lift_constants, lifted_structure
 
 CONFIGS = Path(__file__).resolve().parents[2] / "configs"
 YD41 = vpp.load_boat(CONFIGS / "yd41.yaml")
@@ -104,3 +104,36 @@ def test_the_boat_is_in_the_parameters_not_the_graph():
     base = _traced(YD41, "upwind")[4]
     var = _traced(_variant(YD41), "upwind")[4]
     assert base.shape == var.shape and not np.allclose(base, var)
+
+
+def _structure_and_key(boat, set_name):
+    m = boat.model
+    nlp = _trace_graph(boat, boat.sail_set(set_name), None, m.hydro_keywords(), m.coupled, m.aero_keywords(),
+                       parametric=True)[0]
+    fingerprint, k = lifted_structure(nlp, nlp.nnz_in(1))
+    lifted, k_lift = lift_constants(nlp, nlp.nnz_in(1))
+    np.testing.assert_array_equal(k, k_lift)  # the same numbers in the same order, without the lift
+    return fingerprint, cc.library_key(lifted, model_source_hash())
+
+
+def test_the_fingerprint_stands_for_the_lifted_graph():
+    """Over every configs/ boat, sail set and a design variant of each (whose equal numbers differ, so
+    that its unlifted graph shares other constants and its work slots shift): one fingerprint, one
+    library key, and the other way round."""
+    boats = [vpp.load_boat(p) for p in sorted(CONFIGS.glob("*.yaml"))]
+    pairs = {_structure_and_key(b, s.name) for b in boats + [_variant(b) for b in boats] for s in b.sail_sets}
+    fingerprints, keys = {f for f, _ in pairs}, {k for _, k in pairs}
+    assert len(fingerprints) == len(keys) == len(pairs) >= 6
+
+
+def test_the_fingerprint_sees_a_number_that_stays_in_the_graph():
+    """A constant equal to 1 is not lifted (it shapes the graph), so a graph where it is 1.5 is another
+    structure; a number that is lifted changes nothing."""
+    x, p = ca.SX.sym("x"), ca.SX.sym("p")
+
+    def fp(c, d):
+        return lifted_structure(ca.Function("f", [x, p], [c * x + d * p]), 1)
+
+    assert fp(1.0, 2.5)[0] != fp(1.5, 2.5)[0]
+    assert fp(1.5, 2.5)[0] == fp(1.5, 3.0)[0]
+    assert fp(1.5, 3.0)[1].tolist() == [1.5, 3.0]

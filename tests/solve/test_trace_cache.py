@@ -41,6 +41,7 @@ def _no_trace(monkeypatch):
         raise AssertionError("traced although the trace was cached")
 
     monkeypatch.setattr(equilibrium, "_trace", refuse)
+    monkeypatch.setattr(equilibrium, "_trace_graph", refuse)
 
 
 def test_a_warm_build_reads_the_trace_instead_of_tracing(cache, monkeypatch):
@@ -60,13 +61,15 @@ def test_a_warm_build_reads_the_trace_instead_of_tracing(cache, monkeypatch):
 def test_another_design_or_a_damaged_record_is_traced(cache, monkeypatch):
     with cc.compile_policy("always"):
         build_equilibrium(YD41, SET)
-    calls = []
-    real = equilibrium._trace
-    monkeypatch.setattr(equilibrium, "_trace", lambda *a, **k: calls.append(1) or real(*a, **k))
+    calls, lifts = [], []
+    real, lift = equilibrium._trace_graph, equilibrium.lift_constants
+    monkeypatch.setattr(equilibrium, "_trace_graph", lambda *a, **k: calls.append(1) or real(*a, **k))
+    monkeypatch.setattr(equilibrium, "lift_constants", lambda *a: lifts.append(1) or lift(*a))
     var = dataclasses.replace(YD41, rig=dataclasses.replace(YD41.rig, P=YD41.rig.P * 1.03))
     with cc.compile_policy("auto"):
         eq = build_equilibrium(var, SET)
     assert calls and eq.library is not None  # traced, and the structure's library still serves it
+    assert not lifts  # the structure's library key was remembered: its fingerprint finds it
     for record in cache.glob("vpp_trace_*.npz"):
         record.write_bytes(b"truncated")
     calls.clear()

@@ -1,7 +1,7 @@
 """The equilibrium NLP compiled to C: CasADi code generation, the system C compiler, an on-disk cache.
 
 CasADi evaluates an SX graph in a virtual machine. The same graph written out as C
-(``nlpsol.generate_dependencies``: the objective, residuals, their gradient, Jacobian and the
+(:func:`generate_c`: the objective, residuals, their gradient, Jacobian and the
 Lagrangian Hessian) and compiled runs IPOPT's function evaluations about twice as fast (measured on
 the YD-41 at -O1: 0.43 against 1.0 ms per IPOPT iteration, identical iterates); -O2 takes the
 compiled interior-point solver's peer-grid solve from 0.64-0.74 to 0.56-0.57 s (interleaved runs,
@@ -44,6 +44,8 @@ from vpp.errors import InputError
 
 POLICIES = ("auto", "always", "never")  #: use cached libraries / also build missing ones / SX only
 CFLAGS = ("-O2", "-fPIC", "-shared", "-Wl,-Bsymbolic")  # -Bsymbolic: ipm.c calls its own library's functions
+#: how the C is written (:func:`generate_c`), part of a library's identity as the flags are
+GENERATION = "cse"
 IPM_SOURCE = Path(__file__).with_name("ipm.c")  #: the interior-point solver compiled into every library
 _policy: str | None = None  # set by compile_policy(); None: $VPP_COMPILE, else "auto"
 
@@ -101,8 +103,44 @@ def library_key(nlp: ca.Function, model_hash: str) -> str:
 
 def build_identity(model_hash: str) -> tuple[str, ...]:
     """What decides a library besides its graph: the model-source hash (which covers :data:`IPM_SOURCE`,
-    a ``.c`` under ``vpp/solve``), the CasADi version and :data:`CFLAGS`."""
-    return model_hash, ca.__version__, " ".join(CFLAGS)
+    a ``.c`` under ``vpp/solve``), the CasADi version, :data:`CFLAGS` and :data:`GENERATION`."""
+    return model_hash, ca.__version__, " ".join(CFLAGS), GENERATION
+
+
+def _key_path(fingerprint: str) -> Path:
+    h = hashlib.sha256(fingerprint.encode())
+    for part in build_identity(_model_hash()):
+        h.update(b"\0" + part.encode())
+    return cache_dir() / f"vpp_key_{h.hexdigest()[:24]}.txt"
+
+
+def _model_hash() -> str:
+    from vpp.model_options import model_source_hash
+
+    return model_source_hash()
+
+
+def remembered_key(fingerprint: str) -> str | None:
+    """The library key remembered for a lifted-graph fingerprint (:func:`vpp.solve.lift.lifted_structure`)
+    under the present build identity, or None. Lifting and keying a graph costs three times what
+    fingerprinting it does, so each structure is lifted once per installation."""
+    try:
+        key = _key_path(fingerprint).read_text().strip()
+    except OSError:
+        return None
+    return key if len(key) == 24 and all(c in "0123456789abcdef" for c in key) else None
+
+
+def remember_key(fingerprint: str, key: str) -> None:
+    """Remember ``key`` as the library key of ``fingerprint`` (atomically; a cache folder that cannot be
+    written only costs the next run a lift)."""
+    from vpp.io.atomic import atomic_write_text
+
+    try:
+        cache_dir().mkdir(parents=True, exist_ok=True)
+        atomic_write_text(_key_path(fingerprint), key)
+    except OSError:
+        pass
 
 
 def any_cached() -> bool:
@@ -115,6 +153,30 @@ def cached_library(key: str) -> Path | None:
     """The cached library for ``key``, or None when it has not been built."""
     path = cache_dir() / f"vpp_nlp_{key}.so"
     return path if path.is_file() else None
+
+
+#: the functions of an IPOPT solver's NLP that a library holds (what ``generate_dependencies`` writes; IPOPT
+#: finds them by name when it loads the library, and :file:`ipm.c` calls them)
+LIBRARY_FUNCTIONS = ("nlp", "nlp_f", "nlp_g", "nlp_grad", "nlp_grad_f", "nlp_jac_g", "nlp_hess_l")
+
+
+def generate_c(solver: ca.Function, filename: str) -> None:
+    """Write ``solver``'s NLP functions (:data:`LIBRARY_FUNCTIONS`) as C into ``filename`` (in the working
+    directory), each SX function with its common subexpressions eliminated first (``cse``).
+
+    ``generate_dependencies`` writes the same functions as the derivatives came out of the algorithmic
+    differentiation, with repeated subexpressions; eliminating them takes the YD-41 upwind NLP's
+    Lagrangian Hessian from 20,602 to 18,532 instructions and its Jacobian from 8,473 to 6,920. The
+    values are the same (the eliminated nodes compute the same operations on the same numbers), so
+    are the iterates (``tests/solve/test_compile.py``)."""
+    gen = ca.CodeGenerator(filename)
+    for name in LIBRARY_FUNCTIONS:
+        f = solver.oracle() if name == "nlp" else solver.get_function(name)
+        if f.is_a("SXFunction"):
+            ins = f.sx_in()
+            f = ca.Function(name, ins, f.call(ins), f.name_in(), f.name_out(), {"cse": True})
+        gen.add(f)
+    gen.generate()
 
 
 def build_library(solver: ca.Function, key: str) -> Path | None:
@@ -131,9 +193,9 @@ def build_library(solver: ca.Function, key: str) -> Path | None:
         with tempfile.TemporaryDirectory(dir=folder, prefix=".build-") as tmp:
             src = Path(tmp) / f"vpp_nlp_{key}.c"
             cwd = os.getcwd()
-            os.chdir(tmp)  # generate_dependencies writes into the working directory
+            os.chdir(tmp)  # the code generator writes into the working directory
             try:
-                solver.generate_dependencies(src.name)
+                generate_c(solver, src.name)
             finally:
                 os.chdir(cwd)
             lib = Path(tmp) / final.name

@@ -55,7 +55,7 @@ from vpp.hydro.hydrostatics import righting_moment, trim_and_sinkage, trim_momen
 from vpp.model_options import ModelOptions
 from vpp.solve.chatter import NAN_NOTE, captured_casadi_warnings
 from vpp.solve.ipm import CompiledIpm
-from vpp.solve.lift import lift_constants
+from vpp.solve.lift import lift_constants, lifted_structure
 from vpp.solve.variables import INDEX, NX, SCALE
 
 REEF_TIE_BREAK = 1e-4  #: scaled-objective cost of one unit of reef (flat costs nothing)
@@ -80,14 +80,27 @@ OUTPUTS = ("aws", "awa", "drive", "resistance", "added_resistance", "aero_side_f
            "heel_moment", "righting_moment", "aero_yaw_moment", "hydro_yaw_moment", "pitch_moment", "vertical_force")
 
 
+class IpoptPair:
+    """IPOPT's cold and warm solvers of one NLP, built on first use: on the compiled path they are needed
+    only where the library's own solver gives up, and building them costs ~3 ms per sail set."""
+
+    def __init__(self, build: Callable[[], tuple[ca.Function, ca.Function]]):
+        self._build, self._pair = build, None
+
+    def get(self) -> tuple[ca.Function, ca.Function]:
+        """(cold, warm), built on the first call."""
+        if self._pair is None:
+            self._pair = self._build()
+        return self._pair
+
+
 @dataclass
 class Equilibrium:
     """A built NLP for one boat and sail set, plus a function for the reported quantities."""
 
     boat: Boat
     sail_set: SailSet
-    solver_cold: ca.Function
-    solver_warm: ca.Function
+    ipopt: IpoptPair  #: IPOPT's solvers (``solver_cold``, ``solver_warm``), built on first use
     outputs: ca.Function  #: (x_physical, tws, hs, tp) -> one column of named outputs
     output_names: tuple[str, ...]
     n_g: int
@@ -99,6 +112,16 @@ class Equilibrium:
     #: the library's own interior-point solver, tried before IPOPT (:mod:`vpp.solve.ipm`; None on SX)
     ipm: CompiledIpm | None = None
     max_iter: int = IPOPT_COMMON["ipopt.max_iter"]  #: the iteration limit of ``solver_cold``/``solver_warm``
+
+    @property
+    def solver_cold(self) -> ca.Function:
+        """IPOPT from a cold start (``ipopt.max_iter`` = :attr:`max_iter`)."""
+        return self.ipopt.get()[0]
+
+    @property
+    def solver_warm(self) -> ca.Function:
+        """IPOPT warm-started from a converged neighbour's primal and dual point."""
+        return self.ipopt.get()[1]
 
     def parameters(self, tws: float, weights: tuple[float, float], sea: tuple[float, float] = (0.0, 1.0)):
         """The NLP's parameter vector: (tws [m/s], w_speed, w_vmg, hs [m], tp [s]) and the boat's numbers."""
@@ -164,20 +187,21 @@ def build_equilibrium(boat: Boat, sail_set: SailSet, *, added_resistance: Callab
         model = replace(model, coupled=coupled)
     hydro_options = model.hydro_keywords() | (hydro_options or {})
     reads = (boat, sail_set, hydro_options, model.coupled, model.aero_keywords())  # what the trace reads
-    trace = functools.partial(_trace, boat, sail_set, added_resistance, *reads[2:])
+    trace = functools.partial(_trace_graph, boat, sail_set, added_resistance, *reads[2:])
     calm = added_resistance is None  # a trace is cached by what it reads: numbers, not the wave term's function
     compiled = _compiled(trace, reads if calm else None)
-    ipm = None
     if compiled is not None:
-        (cold, warm, library), (nlp, out, names, n_g, boat_parameters) = compiled
-        ipm = _library_ipm(library, n_g)
+        (ipopt, ipm, library), (_, out, names, n_g, boat_parameters) = compiled
     else:
-        nlp, out, names, n_g, boat_parameters = trace(parametric=False)
-        cold = ca.nlpsol("vpp_cold", "ipopt", nlp, IPOPT_COMMON)
-        warm = ca.nlpsol("vpp_warm", "ipopt", nlp, IPOPT_COMMON | IPOPT_WARM | shared_derivatives(cold))
-        library = None
-    return Equilibrium(boat, sail_set, cold, warm, out, names, n_g, model.coupled, model, library, boat_parameters,
-                       ipm)
+        nlp, out, names, n_g, boat_parameters = _trace(boat, sail_set, added_resistance, *reads[2:],
+                                                       parametric=False)
+        ipopt, ipm, library = IpoptPair(functools.partial(_sx_solvers, nlp)), None, None
+    return Equilibrium(boat, sail_set, ipopt, out, names, n_g, model.coupled, model, library, boat_parameters, ipm)
+
+
+def _sx_solvers(nlp: ca.Function) -> tuple[ca.Function, ca.Function]:
+    cold = ca.nlpsol("vpp_cold", "ipopt", nlp, IPOPT_COMMON)
+    return cold, ca.nlpsol("vpp_warm", "ipopt", nlp, IPOPT_COMMON | IPOPT_WARM | shared_derivatives(cold))
 
 
 def _library_ipm(library: str, n_g: int) -> CompiledIpm | None:
@@ -198,6 +222,18 @@ def _trace(boat, sail_set, added_resistance, hydro_options, coupled, aero_option
     out of the NLP into parameters after the first five (:mod:`vpp.solve.lift`), so that the NLP is
     the same for every boat of one structure; their values are returned as ``boat_parameters``
     (empty otherwise). Returns (nlp, outputs, output names, number of residuals, boat_parameters)."""
+    nlp, out, names, n_g, coefficients = _trace_graph(boat, sail_set, added_resistance, hydro_options, coupled,
+                                                      aero_options, parametric=parametric)
+    if not parametric:
+        return nlp, out, names, n_g, np.zeros(0)
+    nlp, constants = lift_constants(nlp, nlp.nnz_in(1))
+    return nlp, out, names, n_g, np.concatenate([coefficients, constants])
+
+
+def _trace_graph(boat, sail_set, added_resistance, hydro_options, coupled, aero_options, *, parametric: bool):
+    """:func:`_trace` before the lift: (nlp, outputs, names, number of residuals, the curves' spline
+    coefficients); with ``parametric`` the curves' coefficients are the NLP's parameters after the
+    first five, and its other numbers are still constants of the graph."""
     xs = ca.SX.sym("xs", NX)  # scaled
     p = ca.SX.sym("p", 5)  # tws [m/s], w_speed, w_vmg, hs [m], tp [s]
     x = xs * ca.DM(SCALE)
@@ -209,10 +245,6 @@ def _trace(boat, sail_set, added_resistance, hydro_options, coupled, aero_option
     pc = ca.vertcat(p, *curves.values())
     nlp = ca.Function("nlp", [xs, pc], [f, g], ["x", "p"], ["f", "g"])
     coefficients = coefficient_values(curves)
-    boat_parameters = np.zeros(0)
-    if parametric:
-        nlp, constants = lift_constants(nlp, pc.numel())
-        boat_parameters = np.concatenate([coefficients, constants])
     names = tuple(named)
     column = ca.vertcat(*[named[n] if isinstance(named[n], ca.SX) else ca.SX(named[n]) for n in names])
     scaled = ca.Function("outputs_scaled", [xs, pc], [column])
@@ -220,14 +252,18 @@ def _trace(boat, sail_set, added_resistance, hydro_options, coupled, aero_option
     xp, tws, hs, tp = ca.SX.sym("x", NX), ca.SX.sym("tws"), ca.SX.sym("hs"), ca.SX.sym("tp")
     arg = ca.vertcat(tws, 0, 0, hs, tp, ca.DM(coefficients))
     out = ca.Function("outputs", [xp, tws, hs, tp], [scaled(xp / ca.DM(SCALE), arg)])
-    return nlp, out, names, int(g.numel()), boat_parameters
+    return nlp, out, names, int(g.numel()), coefficients
 
 
 def _compiled(trace: Callable, trace_inputs: tuple | None = None):
     """The solvers on a compiled library of the parametric NLP, following
-    :func:`vpp.solve.compile.policy`: ``((cold, warm, library path), trace(parametric=True))``, or None
-    when the SX virtual machine is to be used (policy, no library and none to be built, no compiler,
-    or a library that does not load). Both solvers share the library's derivative functions.
+    :func:`vpp.solve.compile.policy`: ``((IPOPT's solvers, the library's solver, library path), (nlp, outputs, names, n_g,
+    boat_parameters))``, or None when the SX virtual machine is to be used (policy, no library and
+    none to be built, no compiler, or a library that does not load). ``trace`` is :func:`_trace_graph`
+    with the boat's arguments. The library is found by the traced graph's
+    :func:`vpp.solve.lift.lifted_structure` where that structure's key is remembered
+    (:func:`vpp.solve.compile.remembered_key`); only a structure met for the first time is lifted,
+    and ``nlp`` (the lifted NLP) is None when it was not.
 
     ``trace_inputs``: what the trace reads, to find it in :mod:`vpp.solve.trace_cache` (None: trace);
     on a hit the NLP itself is not traced and its place in the returned tuple is None."""
@@ -241,25 +277,50 @@ def _compiled(trace: Callable, trace_inputs: tuple | None = None):
     tkey = trace_cache.trace_key(trace_inputs) if trace_inputs is not None else None
     known = trace_cache.load(tkey) if tkey is not None else None
     if known is not None and (lib := cc.cached_library(known.library_key)) is not None:
-        solvers = _solvers(lib)
+        solvers = _loaded(lib, known.n_g)
         if solvers is not None:
             return solvers, (None, known.outputs, known.names, known.n_g, known.boat_parameters)
-    traced = trace(parametric=True)
-    key = cc.library_key(traced[0], model_source_hash())
+    nlp, out, names, n_g, coefficients = trace(parametric=True)
+    fingerprint, constants = lifted_structure(nlp, nlp.nnz_in(1))
+    key, lifted = cc.remembered_key(fingerprint), None
+    if key is None:  # a structure not met before: lift it to find its library key
+        lifted, constants = lift_constants(nlp, nlp.nnz_in(1))
+        key = cc.library_key(lifted, model_source_hash())
+        cc.remember_key(fingerprint, key)
     lib = cc.cached_library(key)
     if lib is None and rule == "always":
-        lib = cc.build_library(ca.nlpsol("vpp_cold", "ipopt", traced[0], IPOPT_COMMON), key)
-    solvers = _solvers(lib) if lib is not None else None
+        if lifted is None:
+            lifted = lift_constants(nlp, nlp.nnz_in(1))[0]
+        lib = cc.build_library(ca.nlpsol("vpp_cold", "ipopt", lifted, IPOPT_COMMON), key)
+    solvers = _loaded(lib, n_g) if lib is not None else None
+    traced = (lifted, out, names, n_g, np.concatenate([coefficients, constants]))
     if solvers is not None and tkey is not None:
         trace_cache.store(tkey, trace_cache.Traced(key, *traced[1:]))
     return (solvers, traced) if solvers is not None else None
 
 
+def _loaded(lib, n_g: int) -> tuple[IpoptPair, CompiledIpm | None, str] | None:
+    """(IPOPT's solvers, the library's own solver, path) on the library ``lib``; None (with a warning) if
+    it does not load. Where the library's solver loads, IPOPT's are built on first use."""
+    ipm = _library_ipm(str(lib), n_g)
+    if ipm is not None:
+        return IpoptPair(functools.partial(_library_solvers, str(lib))), ipm, str(lib)
+    pair = _solvers(lib)
+    return (IpoptPair(lambda: pair), None, str(lib)) if pair is not None else None
+
+
+def _library_solvers(lib: str) -> tuple[ca.Function, ca.Function]:
+    pair = _solvers(lib)
+    if pair is None:
+        raise RuntimeError(f"{lib}: IPOPT cannot load this compiled NLP; delete it to rebuild")
+    return pair
+
+
 def _solvers(lib):
-    """(cold, warm, path) IPOPT solvers on the library ``lib``; None (with a warning) if it does not load."""
+    """(cold, warm) IPOPT solvers on the library ``lib``; None (with a warning) if it does not load."""
     try:
         return (ca.nlpsol("vpp_cold", "ipopt", str(lib), IPOPT_COMMON),
-                ca.nlpsol("vpp_warm", "ipopt", str(lib), IPOPT_COMMON | IPOPT_WARM), str(lib))
+                ca.nlpsol("vpp_warm", "ipopt", str(lib), IPOPT_COMMON | IPOPT_WARM))
     except RuntimeError as e:  # e.g. truncated, or built for another platform: solve on SX, say so
         warnings.warn(f"{lib}: cannot load this compiled NLP ({str(e).splitlines()[0]}); delete it to "
                       "rebuild. Using CasADi's SX virtual machine", RuntimeWarning, stacklevel=4)

@@ -22,6 +22,7 @@ whose particular happens to equal one of those simply has a graph of its own.
 
 from __future__ import annotations
 
+import hashlib
 import math
 
 import casadi as ca
@@ -42,44 +43,32 @@ def lift_constants(f: ca.Function, n_p: int) -> tuple[ca.Function, np.ndarray]:
     between equal constants, so two numbers that happen to be equal for one boat and not for another
     would otherwise give the two boats different graphs. Raises ValueError for a graph that is not an
     SX function of two inputs."""
-    if not f.is_a("SXFunction") or f.n_in() != 2 or f.nnz_in(1) != n_p:
-        raise ValueError(f"{f.name()}: expected an SX function (x, p[{n_p}]); got {f}")
+    _check(f, n_p)
     ins = [ca.SX.sym("x", f.sparsity_in(0)), ca.SX.sym("p", n_p)]
     lifted: list[ca.SX] = []
     consts: list[float] = []
-    number: dict[int, float] = {}  # work slot -> the constant it holds
+    w: dict[int, ca.SX] = {}
 
-    def read(slot: int) -> ca.SX:
-        if slot not in number:
-            return w[slot]
-        if _keep(number[slot]):
-            return ca.SX(number[slot])
+    def value(operand) -> ca.SX:
+        kind, v = operand
+        if kind == "w":
+            return w[v]
+        if kind == "c":
+            return ca.SX(v)
         lifted.append(ca.SX.sym(f"k{len(lifted)}"))
-        consts.append(number[slot])
+        consts.append(v)
         return lifted[-1]
 
     outs = [[ca.SX(0.0)] * f.nnz_out(i) for i in range(f.n_out())]
-    w: dict[int, ca.SX] = {}
     calls = f.instructions_sx()
-    for k in range(f.n_instructions()):
-        op, i_in, i_out = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
-        if op == ca.OP_CONST:
-            number[i_out[0]] = f.instruction_constant(k)
-            continue
-        if op == ca.OP_OUTPUT:
-            outs[i_out[0]][i_out[1]] = read(i_in[0])
-            continue
+    for k, op, i_in, i_out, operands in _operands(f):
         if op == ca.OP_INPUT:  # instruction_input is (input, nonzero) here, not work slots
-            number.pop(i_out[0], None)
             w[i_out[0]] = ins[i_in[0]].nz[i_in[1]]
             continue
-        if op == ca.OP_CONSTPOW:  # the exponent stays a number
-            args = [read(i_in[0]), ca.SX(number[i_in[1]])]
-        else:
-            args = [read(i) for i in i_in]
-        for slot in i_out:
-            number.pop(slot, None)
-        if op == ca.OP_CALL:
+        args = [value(o) for o in operands]
+        if op == ca.OP_OUTPUT:
+            outs[i_out[0]][i_out[1]] = args[0]
+        elif op == ca.OP_CALL:
             _call(calls[k], args, i_out, w)
         elif len(args) == 1:
             w[i_out[0]] = ca.SX.unary(op, args[0])
@@ -91,10 +80,99 @@ def lift_constants(f: ca.Function, n_p: int) -> tuple[ca.Function, np.ndarray]:
     return g, np.asarray(consts, float)
 
 
+def lifted_structure(f: ca.Function, n_p: int) -> tuple[str, np.ndarray]:
+    """(fingerprint, ``k``) of :func:`lift_constants`'s result for ``f``, without building it.
+
+    ``k`` is the vector :func:`lift_constants` returns (the same numbers in the same order). The
+    fingerprint (SHA-256, hex) covers everything the lifted graph is made of: the signature and
+    sparsity of ``f``, each instruction's operation and the instructions its operands come from,
+    which operands are lifted, the numbers that stay in the graph, and the C code of every function the graph calls. Two graphs
+    with the same fingerprint therefore lift to the same graph, so that a library key found once
+    for a fingerprint holds for every boat that has it (:mod:`vpp.solve.equilibrium`). A quarter of
+    the time of the lift itself on the YD-41 (``benchmarks/README.md``)."""
+    _check(f, n_p)
+    h = hashlib.sha256(repr((f.name(), f.name_in(), f.name_out())).encode())
+    for i in range(f.n_in()):
+        h.update(f.sparsity_in(i).serialize().encode())
+    for i in range(f.n_out()):
+        h.update(f.sparsity_out(i).serialize().encode())
+    consts: list[float] = []
+    calls = f.instructions_sx()
+    made: dict[int, tuple[int, int]] = {}  # work slot -> (instruction, output) that wrote it
+    for n, (k, op, i_in, i_out, operands) in enumerate(_operands(f)):
+        # values by the instruction that made them, not by work slot: slots shift with the number of
+        # distinct constants, which the lift does not keep (one entry of k per use)
+        ids = [made[v] if kind == "w" else (kind, None if kind == "k" else v) for kind, v in operands]
+        place = i_in if op == ca.OP_INPUT else ()
+        h.update(repr((op, place, i_out if op == ca.OP_OUTPUT else [s >= 0 for s in i_out], ids)).encode())
+        consts += [v for kind, v in operands if kind == "k"]
+        if op != ca.OP_OUTPUT:
+            made.update({slot: (n, j) for j, slot in enumerate(i_out) if slot >= 0})
+        if op == ca.OP_CALL:
+            h.update(_code_digest(_called(calls[k])))
+    return h.hexdigest(), np.asarray(consts, float)
+
+
+_DIGESTS: dict[int, tuple[ca.Function, bytes]] = {}  # node -> (the function, kept alive; its digest)
+
+
+def _code_digest(fn: ca.Function) -> bytes:
+    """SHA-256 of ``fn``'s generated C code, once per function node (CasADi functions are immutable;
+    the node is kept, so that its address, ``hash(fn)``, is not reused while it is remembered)."""
+    node = hash(fn)
+    if node not in _DIGESTS:
+        gen = ca.CodeGenerator("vpp_call")
+        gen.add(fn)
+        _DIGESTS[node] = (fn, hashlib.sha256(gen.dump().encode()).digest())
+    return _DIGESTS[node][1]
+
+
+def _check(f: ca.Function, n_p: int) -> None:
+    if not f.is_a("SXFunction") or f.n_in() != 2 or f.nnz_in(1) != n_p:
+        raise ValueError(f"{f.name()}: expected an SX function (x, p[{n_p}]); got {f}")
+
+
+def _operands(f: ca.Function):
+    """Walk the instructions of ``f``: per instruction but the constants, ``(k, op, i_in, i_out,
+    operands)``, each operand ``("w", slot)`` (a work value), ``("c", number)`` (stays in the graph:
+    :func:`_keep`, or the exponent of ``OP_CONSTPOW``) or ``("k", number)`` (lifted into ``k``)."""
+    number: dict[int, float] = {}  # work slot -> the constant it holds
+
+    def read(slot: int):
+        if slot not in number:
+            return "w", slot
+        return ("c" if _keep(number[slot]) else "k"), number[slot]
+
+    for k in range(f.n_instructions()):
+        op, i_in, i_out = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
+        if op == ca.OP_CONST:
+            number[i_out[0]] = f.instruction_constant(k)
+            continue
+        if op == ca.OP_INPUT:
+            number.pop(i_out[0], None)
+            yield k, op, i_in, i_out, ()
+            continue
+        if op == ca.OP_OUTPUT:
+            yield k, op, i_in, i_out, (read(i_in[0]),)
+            continue
+        if op == ca.OP_CONSTPOW:  # the exponent stays a number
+            operands = (read(i_in[0]), ("c", number[i_in[1]]))
+        else:
+            operands = tuple(read(i) for i in i_in)
+        for slot in i_out:
+            number.pop(slot, None)
+        yield k, op, i_in, i_out, operands
+
+
+def _called(node: ca.SX) -> ca.Function:
+    """The function a call instruction's output ``node`` calls."""
+    return node.dep(0).which_function() if node.is_output() else node.which_function()
+
+
 def _call(node: ca.SX, args: list, i_out, w: dict) -> None:
     """Re-issue the function call behind instruction output ``node`` on the rebuilt arguments (one per
     input nonzero, in order)."""
-    fn = node.dep(0).which_function() if node.is_output() else node.which_function()
+    fn = _called(node)
     inputs, pos = [], 0
     for j in range(fn.n_in()):
         n = fn.nnz_in(j)

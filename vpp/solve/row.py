@@ -26,6 +26,7 @@ from vpp.solve.equilibrium import (
     IPOPT_COMMON,
     IPOPT_WARM,
     Equilibrium,
+    IpoptPair,
     Solution,
     evaluate_outputs,
     shared_derivatives,
@@ -96,12 +97,11 @@ def starts(boat: Boat, tws: float, twa: float, lbx, ubx) -> Iterator[np.ndarray]
 
 def capped(eq: Equilibrium) -> Equilibrium:
     """``eq`` with solvers that stop after :data:`ITERATION_CAP` iterations; they share the NLP and its
-    derivative functions with ``eq``'s own (built once per ``eq``, a few milliseconds)."""
+    derivative functions with ``eq``'s own (built on first use, a few milliseconds)."""
     c = getattr(eq, "_capped", None)
     if c is None or c[0] != ITERATION_CAP:
-        c = (ITERATION_CAP, replace(eq, solver_cold=_capped_solver(eq.solver_cold, {}),
-                                    solver_warm=_capped_solver(eq.solver_warm, IPOPT_WARM),
-                                    max_iter=min(ITERATION_CAP, eq.max_iter)))
+        pair = IpoptPair(lambda: (_capped_solver(eq.solver_cold, {}), _capped_solver(eq.solver_warm, IPOPT_WARM)))
+        c = (ITERATION_CAP, replace(eq, ipopt=pair, max_iter=min(ITERATION_CAP, eq.max_iter)))
         eq._capped = c
     return c[1]
 
