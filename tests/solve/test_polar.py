@@ -171,6 +171,17 @@ def test_parallel_matches_serial(yd41_boat):
     np.testing.assert_allclose(a["boat_speed_kn"], b["boat_speed_kn"], rtol=1e-9)
 
 
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_while_solving_is_called_once_in_this_process(yd41_boat, jobs):
+    """The hook (vpp polar imports matplotlib there) runs once, in the parent, whether or not workers
+    solve."""
+    import os
+
+    pids = []
+    p = vpp.solve_polar(yd41_boat, tws=[8, 16], twa=[60, 120], jobs=jobs, while_solving=lambda: pids.append(os.getpid()))
+    assert pids == [os.getpid()] and p.n_failed == 0
+
+
 def test_bounds_keep_twa_fixed_for_grid_points(yd41_boat):
     lo, hi = bounds(yd41_boat, 1.0, 1.0)
     assert lo[INDEX["twa"]] == hi[INDEX["twa"]] == 1.0

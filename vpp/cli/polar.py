@@ -61,7 +61,8 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, jobs, comp
     with compile_policy(compile_rule(compile_nlp)):
         result = solve_polar(boat, tws, twa, sail_sets=list(sail_sets) or None, jobs=jobs, model=model,
                              waves=waves_from_cli(waves_cli),
-                             progress=polar_progress(quiet, len(twa or boat.conditions.twa)))
+                             progress=polar_progress(quiet, len(twa or boat.conditions.twa)),
+                             while_solving=_plot_prepare if "png" in fmts else None)
     try:
         paths = write_polar(result, out_dir, fmts)
     except OSError as e:
@@ -78,6 +79,12 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, jobs, comp
     for w in result.meta.get("warnings", []):
         click.echo(f"warning: {w}", err=True)
     exit_for_failed_points(result.n_failed, boat.name)
+
+
+def _plot_prepare() -> None:
+    from vpp.io.plot import prepare
+
+    prepare()
 
 
 COMMANDS = (polar,)

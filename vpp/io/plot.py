@@ -26,6 +26,15 @@ MARKERS = "osD^vph*"
 SET_COLORS = ("#4c72b0", "#dd8452", "#55a868", "#c44e52", "#8172b3", "#937860", "#da8bc3", "#8c8c8c")
 
 
+def prepare() -> None:
+    """Import matplotlib for :func:`plot_polar` ahead of it (0.35-0.7 s): ``vpp polar`` does so while its
+    workers solve (:func:`vpp.solve.solve_polar`'s ``while_solving``)."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot  # noqa: F401
+
+
 def save_png(fig, path) -> Path:
     """Save a figure as PNG atomically (rendered in memory, then written by temp file + rename)."""
     buf = io.BytesIO()
@@ -157,9 +166,7 @@ def _draw_sail_chart(ax, polar, sets) -> None:
 
 def plot_polar(polar, path) -> Path:
     """Polar plot (left, TWS legend beside it) and sail crossover chart (right) into one PNG."""
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
+    prepare()
     import matplotlib.pyplot as plt
 
     sets = list(polar.meta.get("sail_sets") or sorted(s for s in polar.all_sets["sail_set"].dropna().unique() if s))

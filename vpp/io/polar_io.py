@@ -11,12 +11,15 @@ import json
 import math
 import re
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from vpp.io.atomic import atomic_write_text
 from vpp.solve.result import COLUMNS, Polar
+
+if TYPE_CHECKING:  # a polar's tables are pandas frames; the module itself is imported while solving
+    import pandas as pd
 
 
 def slug(name: str) -> str:
@@ -144,4 +147,6 @@ def write_polar(polar: Polar, out_dir, formats=("csv", "table", "json", "png"), 
 
 def read_polar_table(path) -> pd.DataFrame:
     """Read a polar CSV written by :func:`write_csv`."""
+    import pandas as pd
+
     return pd.read_csv(path)

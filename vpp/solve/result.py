@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
-import pandas as pd
+if TYPE_CHECKING:  # only annotations here; vpp.solve.sweep imports pandas while its workers solve
+    import pandas as pd
 
 #: the CSV columns, in order (further columns, e.g. resistance components, may follow)
 COLUMNS = ("tws_kn", "twa_deg", "point", "sail_set", "boat_speed_kn", "vmg_kn", "heel_deg", "leeway_deg",

@@ -10,9 +10,9 @@ import os
 import time
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from vpp import __version__
 from vpp.boat import Boat
@@ -32,6 +32,9 @@ from vpp.solve.row import (
     record,
 )
 from vpp.util.units import DEG, KNOT
+
+if TYPE_CHECKING:  # pandas is imported while the workers solve (``_solve_rows``), not before they start
+    import pandas as pd
 
 __all__ = ["BEAT_TWA", "RUN_TWA", "SPINNAKER_MIN_TWA", "applicable", "solve_point", "solve_polar", "solve_row"]
 
@@ -119,6 +122,8 @@ def _chunks(tws_ms: Sequence[float]) -> list[list[float]]:
 def _best(all_sets: pd.DataFrame) -> pd.DataFrame:
     """The fastest set per grid point, the best-VMG set for beat and run; failures where none converged.
     The index is that of the ``all_sets`` row each came from. Ties go to the first row, as ``idxmax``."""
+    import pandas as pd
+
     grid = all_sets["point"] == "grid"
     keyed = all_sets.assign(_twa=all_sets["twa_deg"].where(grid, -1.0),
                             _score=all_sets["boat_speed_kn"].where(grid, all_sets["vmg_kn"]))
@@ -155,7 +160,7 @@ def _failed(grp: pd.DataFrame) -> pd.Series:
 def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[float] | None = None, *,
                 sail_sets: Sequence[str] | None = None, beat: bool = True, run: bool = True, jobs: int = 1,
                 waves="boat", progress: Callable[[int, int], None] | None = None, coupled: bool | None = None,
-                model: ModelOptions | Mapping | None = None) -> Polar:
+                model: ModelOptions | Mapping | None = None, while_solving: Callable[[], object] | None = None) -> Polar:
     """Solve the polar of ``boat``.
 
     Parameters
@@ -170,6 +175,8 @@ def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[fl
         water, or "boat" (default) for the boat file's ``waves`` block (calm if it has none). Each
         point feels the mean added resistance at its own speed and heading.
     progress : called as ``progress(done_rows, total_rows)``.
+    while_solving : called once in this process while worker processes solve (before solving when there
+        is one process), e.g. to import what writing the results needs: the parent is otherwise idle then.
     coupled : trim and sinkage act on the resistance and the crew's fore-aft position is optimised
         (the default); False solves the static-hull model (trim and sinkage reported only), to measure
         the coupling's effect. Given, it overrides ``model``'s ``coupled``.
@@ -194,9 +201,12 @@ def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[fl
         waves = Waves.from_sea(boat.sea)
     t0 = time.perf_counter()
     waves_key, seas, waves_meta = _sea_by_tws(boat, waves, tws_ms)
-    records = _solve_rows(boat, names, tws_ms, twa_rad, beat, run, waves_key, seas, model, jobs, progress)
+    records = _solve_rows(boat, names, tws_ms, twa_rad, beat, run, waves_key, seas, model, jobs, progress,
+                          while_solving)
     wall = time.perf_counter() - t0
     kept = [r.pop("_solution", None) for r in records]
+    import pandas as pd
+
     all_sets = pd.DataFrame.from_records(records)
     cols = list(COLUMNS) + [c for c in all_sets.columns if c not in COLUMNS]
     all_sets = all_sets[cols]
@@ -241,10 +251,13 @@ def _sea_by_tws(boat: Boat, waves, tws_ms: list[float]):
     return waves_key, seas, waves_meta
 
 
-def _solve_rows(boat, names, tws_ms, twa_rad, beat, run, waves_key, seas, model, jobs, progress) -> list[dict]:
+def _solve_rows(boat, names, tws_ms, twa_rad, beat, run, waves_key, seas, model, jobs, progress,
+                while_solving=None) -> list[dict]:
     """The records of every (sail set, TWS) row, in that order: chains of TWS per sail set
     (:func:`solve_chain`, :data:`TWS_CHUNKS` per set) in this process, or shared out to ``jobs`` forked
-    workers (the NLPs are built first here so the workers inherit them)."""
+    workers (the NLPs are built first here so the workers inherit them). Meanwhile this process imports
+    pandas, which the tables need next, and calls ``while_solving``: forked before, the workers do not
+    carry those modules, and the imports cost the parent's idle time instead of the command's."""
     tasks = [(n, c) for n in names for c in _chunks(tws_ms)]
     total, done = len(names) * len(tws_ms), 0
     records: list[dict] = []
@@ -252,6 +265,7 @@ def _solve_rows(boat, names, tws_ms, twa_rad, beat, run, waves_key, seas, model,
         for n in names:  # build in the parent: forked workers inherit the NLPs instead of rebuilding
             _equilibrium(boat, n, waves_key, model)
     if jobs <= 1 or len(tasks) == 1:
+        _prepare(while_solving)
         for n, c in tasks:
             records += solve_chain(boat, n, c, twa_rad, beat, run, waves_key, seas, model)
             done += len(c)
@@ -264,12 +278,20 @@ def _solve_rows(boat, names, tws_ms, twa_rad, beat, run, waves_key, seas, model,
         with ProcessPoolExecutor(max_workers=min(jobs, len(tasks)), mp_context=ctx, initializer=die_with_parent,
                                  initargs=(os.getpid(),)) as ex:
             futs = [ex.submit(solve_chain, boat, n, c, twa_rad, beat, run, waves_key, seas, model) for n, c in tasks]
+            _prepare(while_solving)
             for (_n, c), f in zip(tasks, futs):
                 records += f.result()
                 done += len(c)
                 if progress:
                     progress(done, total)
     return records
+
+
+def _prepare(while_solving) -> None:
+    import pandas  # noqa: F401 - the tables' module, imported here so that the workers start without it
+
+    if while_solving is not None:
+        while_solving()
 
 
 def _solver_stats(all_sets: pd.DataFrame, table: pd.DataFrame, wall: float, jobs: int) -> dict:
