@@ -21,6 +21,14 @@ def test_version():
     assert r.exit_code == 0 and __version__ in r.output
 
 
+def test_the_version_is_the_installed_distributions():
+    """vpp.__version__ is written in the package (no metadata look-up at start-up); pyproject.toml reads
+    it from there, so the installed distribution must carry the same number."""
+    from importlib.metadata import version
+
+    assert version("vpp-yacht") == __version__
+
+
 def test_help_lists_commands():
     r = run("--help")
     assert r.exit_code == 0 and "check" in r.output

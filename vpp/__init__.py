@@ -8,20 +8,9 @@ Python API (mirrors the command line)::
     polar.to_dataframe()
 """
 
-from importlib.metadata import PackageNotFoundError, version
-
-
-def _installed_version() -> str:
-    """The installed distribution's version: ``vpp-yacht`` (or ``vpp``, its name before 0.1)."""
-    for dist in ("vpp-yacht", "vpp"):
-        try:
-            return version(dist)
-        except PackageNotFoundError:
-            continue
-    return "0.0.0+unknown"  # running from a source tree without install
-
-
-__version__ = _installed_version()
+#: the release; pyproject.toml reads it from here (``[tool.setuptools.dynamic]``), so that the version needs
+#: no look-up in the installed metadata at start-up (importlib.metadata: 45-80 ms of every command)
+__version__ = "0.1.0"
 
 from vpp.config import inspect_boat, load_boat  # noqa: E402
 
