@@ -166,10 +166,11 @@ def run(indices, records, jobs: int = 2, reuse_stale: bool = False, quiet: bool 
 def summary_frame(results: dict[int, dict], pts: pd.DataFrame) -> pd.DataFrame:
     """One row per boat: sizes, solve outcome, error statistics over its grid points, beat/run VMG."""
     rows = []
+    empty = pts.iloc[0:0]
+    by_boat = dict(tuple(pts.groupby("index", sort=False))) if len(pts) else {}  # one pass, not one per boat
     for i, r in sorted(results.items()):
-        g = pts[(pts["index"] == i) & (pts["point"] == "grid")]
-        bt = pts[(pts["index"] == i) & (pts["point"] == "beat")]
-        rn = pts[(pts["index"] == i) & (pts["point"] == "run")]
+        mine = by_boat.get(i, empty)
+        g, bt, rn = (mine[mine["point"] == kind] for kind in ("grid", "beat", "run"))
         s = r.get("sizes", {})
         e = g["err_pct"]
         worst = g.loc[e.abs().idxmax()] if e.notna().any() else None
@@ -179,12 +180,12 @@ def summary_frame(results: dict[int, dict], pts: pd.DataFrame) -> pd.DataFrame:
             "displacement": s.get("displacement"), "main": s.get("main"), "genoa": s.get("genoa"),
             "spinnaker": s.get("spinnaker"), "spinnaker_asym": s.get("spinnaker_asym"), "crew": s.get("crew"),
             "stability_index": r.get("stability_index"), "lwl_est": r.get("lwl"),
-            "error": r["error"] or "", "failed_points": int((pts[pts["index"] == i]["status"] != "ok").sum()),
+            "error": r["error"] or "", "failed_points": int((mine["status"] != "ok").sum()),
             "mae_pct": e.abs().mean(), "bias_pct": e.mean(), "max_abs_pct": e.abs().max(),
             "worst_point": "" if worst is None else f"{worst['tws_kn']:g} kn/{worst['twa_deg']:g} deg",
             "worst_err_pct": np.nan if worst is None else worst["err_pct"],
             "beat_vmg_err_pct": bt["vmg_err_pct"].mean(), "run_vmg_err_pct": rn["vmg_err_pct"].mean(),
-            "max_heel_deg": pts[pts["index"] == i]["heel_deg"].max(),
+            "max_heel_deg": mine["heel_deg"].max(),
             "min_flat": g["flat"].min(), "min_reef": g["reef"].min(),
             "n_load_warnings": len(r.get("load_warnings", [])), "n_solve_warnings": len(r.get("solve_warnings", [])),
             "seconds": r.get("seconds"), "model_hash": r.get("model_hash"),
