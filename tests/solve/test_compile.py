@@ -182,3 +182,53 @@ def test_compare_compiles_each_structure_once_for_both_boats(cache, tmp_path):
     r = CliRunner().invoke(main, [*args, "--compile"])
     assert r.exit_code == 0, r.output
     assert len(list(cache.glob("vpp_nlp_*.so"))) == 2
+
+
+def _spline_nlp():
+    """An NLP whose objective and residual go through B-splines of every kind the equilibrium has: a
+    table on a small non-uniform grid (CasADi's linear knot search), one on a large grid (binary
+    search) and a curve whose coefficients are parameters (vpp.hydro._spline's parametric form)."""
+    import casadi as ca
+
+    from vpp.hydro import _spline
+
+    small = tuple(np.sort(np.r_[0.0, np.random.default_rng(1).uniform(0, 1, 9), 1.0]).tolist())
+    large = tuple(np.linspace(-1.0, 2.0, 150).tolist())
+    a = ca.interpolant("t_small", "bspline", [list(small)], np.cos(3 * np.asarray(small)).tolist())
+    b = ca.interpolant("t_large", "bspline", [list(large)], np.sin(2 * np.asarray(large)).tolist())
+    x, p = ca.SX.sym("x", 2), ca.SX.sym("p", 1 + len(small))
+    c = _spline._parametric("t_param", small)(x[1], p[1:])
+    f = a(x[0]) * b(x[1]) + c * x[0] ** 2
+    g = ca.vertcat(b(x[0] * x[1]) + a(x[1]) * c - p[0])
+    return ca.Function("nlp", [x, p], [f, g], ["x", "p"], ["f", "g"]), small
+
+
+def test_the_libraries_splines_are_casadis_bit_for_bit(cache):
+    """boor.c stands in for CasADi's B-spline evaluation in the libraries (compile.generate_c): the
+    values, Jacobian and Lagrangian Hessian are CasADi's own, bitwise, at knots, between them, outside
+    the grids, at repeated points (its remembered bases) and at NaN."""
+    import casadi as ca
+
+    nlp, small = _spline_nlp()
+    solver = ca.nlpsol("splines", "ipopt", nlp, {"ipopt.print_level": 0, "print_time": False})
+    lib = cc.build_library(solver, "splines_test")
+    assert lib is not None
+    rng = np.random.default_rng(2)
+    xs = [*small, -0.5, 1.7, 2.5, 0.3, 0.3, np.nan, *rng.uniform(-1.2, 2.2, 40)]
+    p = [0.2, *rng.uniform(-1, 1, len(small))]
+    for name in ("nlp_f", "nlp_g", "nlp_jac_g", "nlp_hess_l"):
+        ours, theirs = ca.external(name, str(lib)), solver.get_function(name)
+        n_in = theirs.n_in()
+        for x0, x1 in zip(xs, xs[::-1]):
+            args = [[x0, x1], p] + ([1.0, [0.7]] if name == "nlp_hess_l" else [])
+            for a, b in zip(ours.call(args[:n_in]), theirs.call(args[:n_in])):
+                np.testing.assert_array_equal(np.asarray(ca.densify(a)), np.asarray(ca.densify(b)))
+
+
+def test_only_one_dimensional_spline_calls_are_rewritten():
+    call = "CASADI_PREFIX(nd_boor_eval)((&w1),{},casadi_c0,casadi_s0,casadi_s1,casadi_s2,casadi_c1,1,(&w0),casadi_s3, iw, w);"
+    src = "\n".join([call.format(1), call.format(2)])
+    out = cc.one_dimensional_splines(src)
+    assert out.startswith("void vpp_boor_eval_1d(")
+    assert out.count("vpp_boor_eval_1d((&w1),1,") == 1 and out.count("CASADI_PREFIX(nd_boor_eval)((&w1),2,") == 1
+    assert cc.one_dimensional_splines("no splines here") == "no splines here"

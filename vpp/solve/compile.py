@@ -32,6 +32,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+import re
 import shutil
 import subprocess
 import tempfile
@@ -45,8 +46,14 @@ from vpp.errors import InputError
 POLICIES = ("auto", "always", "never")  #: use cached libraries / also build missing ones / SX only
 CFLAGS = ("-O2", "-fPIC", "-shared", "-Wl,-Bsymbolic")  # -Bsymbolic: ipm.c calls its own library's functions
 #: how the C is written (:func:`generate_c`), part of a library's identity as the flags are
-GENERATION = "cse"
+GENERATION = "cse, 1-d splines"
 IPM_SOURCE = Path(__file__).with_name("ipm.c")  #: the interior-point solver compiled into every library
+BOOR_SOURCE = Path(__file__).with_name("boor.c")  #: one-dimensional B-splines, bitwise CasADi's (:func:`generate_c`)
+#: a generated call of CasADi's n-dimensional B-spline evaluation with one dimension (its second argument)
+_BOOR_CALL = re.compile(r"CASADI_PREFIX\(nd_boor_eval\)\((?=[^,;]*,1,)")
+_BOOR_PROTOTYPE = ("void vpp_boor_eval_1d(double*, long long int, const double*, const long long int*, "
+                   "const long long int*, const long long int*, const double*, long long int, const double*, "
+                   "const long long int*, long long int*, double*);\n")
 _policy: str | None = None  # set by compile_policy(); None: $VPP_COMPILE, else "auto"
 
 
@@ -168,7 +175,11 @@ def generate_c(solver: ca.Function, filename: str) -> None:
     differentiation, with repeated subexpressions; eliminating them takes the YD-41 upwind NLP's
     Lagrangian Hessian from 20,602 to 18,532 instructions and its Jacobian from 8,473 to 6,920. The
     values are the same (the eliminated nodes compute the same operations on the same numbers), so
-    are the iterates (``tests/solve/test_compile.py``)."""
+    are the iterates (``tests/solve/test_compile.py``).
+
+    Each one-dimensional B-spline call is then pointed at :file:`boor.c`'s ``vpp_boor_eval_1d``: CasADi's
+    general n-dimensional evaluation was half of the instructions the libraries executed, and the
+    one-dimensional one performs the same operations in the same order (bitwise the same values)."""
     gen = ca.CodeGenerator(filename)
     for name in LIBRARY_FUNCTIONS:
         f = solver.oracle() if name == "nlp" else solver.get_function(name)
@@ -177,6 +188,15 @@ def generate_c(solver: ca.Function, filename: str) -> None:
             f = ca.Function(name, ins, f.call(ins), f.name_in(), f.name_out(), {"cse": True})
         gen.add(f)
     gen.generate()
+    path = Path(filename)
+    path.write_text(one_dimensional_splines(path.read_text()))
+
+
+def one_dimensional_splines(source: str) -> str:
+    """``source`` (generated C) with each call of ``nd_boor_eval`` on one dimension made a call of
+    :file:`boor.c`'s ``vpp_boor_eval_1d`` (same arguments), and that function declared."""
+    rewritten, n = _BOOR_CALL.subn("vpp_boor_eval_1d(", source)
+    return _BOOR_PROTOTYPE + rewritten if n else source
 
 
 def build_library(solver: ca.Function, key: str) -> Path | None:
@@ -199,8 +219,8 @@ def build_library(solver: ca.Function, key: str) -> Path | None:
             finally:
                 os.chdir(cwd)
             lib = Path(tmp) / final.name
-            r = subprocess.run([cc, *CFLAGS, str(src), str(IPM_SOURCE), "-o", str(lib), "-lm"], capture_output=True,
-                               text=True)
+            r = subprocess.run([cc, *CFLAGS, str(src), str(IPM_SOURCE), str(BOOR_SOURCE), "-o", str(lib), "-lm"],
+                               capture_output=True, text=True)
             if r.returncode != 0:
                 why = (r.stderr.strip().splitlines() or [f"exit {r.returncode}"])[-1]
                 warnings.warn(f"{cc} could not compile the NLP ({why}); using CasADi's SX virtual machine",
