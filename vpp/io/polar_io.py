@@ -7,7 +7,6 @@ Speeds are written in knots and angles in degrees (the CSV column names say so).
 
 from __future__ import annotations
 
-import json
 import math
 import re
 from pathlib import Path
@@ -16,6 +15,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from vpp.io.atomic import atomic_write_text
+from vpp.io.json_text import json_text
 from vpp.solve.result import COLUMNS, Polar
 
 if TYPE_CHECKING:  # a polar's tables are pandas frames; the module itself is imported while solving
@@ -97,7 +97,7 @@ def polar_json(polar: Polar) -> dict:
 
 
 def write_json(polar: Polar, path: Path) -> Path:
-    return atomic_write_text(path, json.dumps(polar_json(polar), indent=1) + "\n")
+    return atomic_write_text(path, json_text(polar_json(polar)))
 
 
 def write_png(polar: Polar, path: Path) -> Path:

@@ -84,6 +84,7 @@ from vpp.config.load import boat_from_dict, read_yaml
 from vpp.config.schema import BoatSpec
 from vpp.errors import InputError, one_line
 from vpp.io.atomic import atomic_write_text
+from vpp.io.json_text import json_text
 from vpp.io.polar_io import slug, write_polar
 from vpp.model_options import ModelOptions, model_source_hash
 from vpp.solve.result import Polar, is_converged
@@ -620,7 +621,7 @@ def write_result(folder: Path, name: str, key: str, overrides: dict, polar: Pola
            "meta": _json_value(polar.meta), "table": _table_json(polar.table)}
     doc = json.loads(json.dumps(doc, default=str))  # the form read back, so the hash matches on reading
     doc["content_sha256"] = _content_sha256(doc)
-    return atomic_write_text(folder / RESULT_FILE, json.dumps(doc, indent=1) + "\n")
+    return atomic_write_text(folder / RESULT_FILE, json_text(doc, depth=3))
 
 
 def read_result(folder: Path) -> VariantResult | None:
