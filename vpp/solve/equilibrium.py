@@ -54,6 +54,7 @@ from vpp.hydro.forces import hydro_forces
 from vpp.hydro.hydrostatics import righting_moment, trim_and_sinkage, trim_moment
 from vpp.model_options import ModelOptions
 from vpp.solve.chatter import NAN_NOTE, captured_casadi_warnings
+from vpp.solve.fast_sx import sx_fast_paths
 from vpp.solve.ipm import CompiledIpm
 from vpp.solve.lift import lift_constants, lifted_structure
 from vpp.solve.variables import INDEX, NX, SCALE
@@ -233,7 +234,14 @@ def _trace(boat, sail_set, added_resistance, hydro_options, coupled, aero_option
 def _trace_graph(boat, sail_set, added_resistance, hydro_options, coupled, aero_options, *, parametric: bool):
     """:func:`_trace` before the lift: (nlp, outputs, names, number of residuals, the curves' spline
     coefficients); with ``parametric`` the curves' coefficients are the NLP's parameters after the
-    first five, and its other numbers are still constants of the graph."""
+    first five, and its other numbers are still constants of the graph. Traced with
+    :func:`vpp.solve.fast_sx.sx_fast_paths` (the same graph, a third of the time)."""
+    with sx_fast_paths():
+        return _trace_graph_body(boat, sail_set, added_resistance, hydro_options, coupled, aero_options,
+                                 parametric=parametric)
+
+
+def _trace_graph_body(boat, sail_set, added_resistance, hydro_options, coupled, aero_options, *, parametric: bool):
     xs = ca.SX.sym("xs", NX)  # scaled
     p = ca.SX.sym("p", 5)  # tws [m/s], w_speed, w_vmg, hs [m], tp [s]
     x = xs * ca.DM(SCALE)
