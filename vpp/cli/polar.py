@@ -37,6 +37,7 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, jobs, comp
           model_pairs):
     """Solve the polar of BOAT_FILE and write it to the output folder."""
     from vpp.config import load_boat
+    from vpp.io.plot import prepare as prepare_plot
     from vpp.io.polar_io import WRITERS, write_polar
     from vpp.solve import solve_polar
     from vpp.solve.compile import compile_policy
@@ -62,7 +63,7 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, jobs, comp
         result = solve_polar(boat, tws, twa, sail_sets=list(sail_sets) or None, jobs=jobs, model=model,
                              waves=waves_from_cli(waves_cli),
                              progress=polar_progress(quiet, len(twa or boat.conditions.twa)),
-                             while_solving=_plot_prepare if "png" in fmts else None)
+                             while_solving=prepare_plot if "png" in fmts else None)
     try:
         paths = write_polar(result, out_dir, fmts)
     except OSError as e:
@@ -79,12 +80,6 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, jobs, comp
     for w in result.meta.get("warnings", []):
         click.echo(f"warning: {w}", err=True)
     exit_for_failed_points(result.n_failed, boat.name)
-
-
-def _plot_prepare() -> None:
-    from vpp.io.plot import prepare
-
-    prepare()
 
 
 COMMANDS = (polar,)
