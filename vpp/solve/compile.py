@@ -102,10 +102,7 @@ def library_key(nlp: ca.Function, model_hash: str) -> str:
     differently before and after another sail set's solver was built."""
     gen = ca.CodeGenerator("vpp_nlp_key")
     gen.add(nlp)
-    h = hashlib.sha256(gen.dump().encode())
-    for part in build_identity(model_hash):
-        h.update(b"\0" + part.encode())
-    return h.hexdigest()[:24]
+    return identity_digest(gen.dump().encode(), model_hash)
 
 
 def build_identity(model_hash: str) -> tuple[str, ...]:
@@ -114,11 +111,17 @@ def build_identity(model_hash: str) -> tuple[str, ...]:
     return model_hash, ca.__version__, " ".join(CFLAGS), GENERATION
 
 
-def _key_path(fingerprint: str) -> Path:
-    h = hashlib.sha256(fingerprint.encode())
-    for part in build_identity(_model_hash()):
+def identity_digest(content: bytes, model_hash: str) -> str:
+    """24 hex digits of SHA-256 over ``content`` and the :func:`build_identity`: the name of a cached
+    library, trace record or remembered key, which a change of any of those makes a different file."""
+    h = hashlib.sha256(content)
+    for part in build_identity(model_hash):
         h.update(b"\0" + part.encode())
-    return cache_dir() / f"vpp_key_{h.hexdigest()[:24]}.txt"
+    return h.hexdigest()[:24]
+
+
+def _key_path(fingerprint: str) -> Path:
+    return cache_dir() / f"vpp_key_{identity_digest(fingerprint.encode(), _model_hash())}.txt"
 
 
 def _model_hash() -> str:

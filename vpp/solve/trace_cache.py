@@ -13,7 +13,6 @@ number this key could cover).
 
 from __future__ import annotations
 
-import hashlib
 import io
 import pickle
 from dataclasses import dataclass
@@ -46,12 +45,10 @@ def trace_key(parts: tuple) -> str | None:
     from vpp.solve import compile as cc
 
     try:
-        h = hashlib.sha256(pickle.dumps(parts, protocol=4))
+        content = pickle.dumps(parts, protocol=4)
     except (pickle.PicklingError, TypeError, AttributeError):
         return None
-    for part in cc.build_identity(model_source_hash()):
-        h.update(b"\0" + part.encode())
-    return h.hexdigest()[:24]
+    return cc.identity_digest(content, model_source_hash())
 
 
 def _path(key: str):
