@@ -398,5 +398,35 @@ def _ipm_solve(ipm: CompiledIpm, args: dict, lbx, ubx, max_iter: int) -> Solutio
 
 def evaluate_outputs(eq: Equilibrium, x: np.ndarray, tws: float, sea: tuple[float, float] = (0.0, 1.0)) -> dict:
     """The named quantities at a converged point."""
-    vals = np.asarray(eq.outputs(x, tws, *sea)).ravel()
-    return dict(zip(eq.output_names, vals.tolist()))
+    call = getattr(eq, "_outputs_call", None)
+    if call is None or call.function is not eq.outputs:
+        call = eq._outputs_call = BufferedCall(eq.outputs)
+    return dict(zip(eq.output_names, call(x, tws, *sea).tolist()))
+
+
+class BufferedCall:
+    """A CasADi function of dense numeric arguments called through ``Function.buffer()``: the same
+    evaluation as ``function(*args)`` without the Python wrapper's argument conversion (9 us a call
+    of the YD-41's outputs instead of 43 us). One call at a time: the arguments and results live in
+    arrays this object owns (a forked worker has its own copy)."""
+
+    def __init__(self, function: ca.Function):
+        sizes = [(function.nnz_in(i), function.numel_in(i)) for i in range(function.n_in())]
+        sizes += [(function.nnz_out(i), function.numel_out(i)) for i in range(function.n_out())]
+        if any(nnz != numel for nnz, numel in sizes):
+            raise ValueError(f"{function.name()}: BufferedCall takes dense arguments and results only")
+        self.function = function
+        self._ins = [np.zeros(function.nnz_in(i)) for i in range(function.n_in())]
+        self._outs = [np.zeros(function.nnz_out(i)) for i in range(function.n_out())]
+        self._buffer, self._trigger = function.buffer()
+        for i, a in enumerate(self._ins):
+            self._buffer.set_arg(i, memoryview(a))
+        for i, a in enumerate(self._outs):
+            self._buffer.set_res(i, memoryview(a))
+
+    def __call__(self, *args) -> np.ndarray:
+        """The first output (flattened, a copy) at ``args``."""
+        for a, v in zip(self._ins, args, strict=True):
+            a[:] = v
+        self._trigger()
+        return self._outs[0].copy()

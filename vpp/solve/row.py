@@ -13,6 +13,7 @@ point that converges slowly still converges, as before.
 
 from __future__ import annotations
 
+import itertools
 import math
 import time
 from collections.abc import Iterator, Sequence
@@ -119,7 +120,8 @@ def solve_with_retries(eq: Equilibrium, boat: Boat, tws: float, twa0: float, wei
     IPOPT's full limit. The first success, else the last failure, and the number of solves."""
     fast, tries, s, slow = capped(eq), 0, None, None
     attempts = [(w.x, w) for w in warms if w is not None and w.success]
-    for x0, w in [*attempts, *((x, None) for x in starts(boat, tws, twa0, lbx, ubx))]:
+    # the cold starts are made only when the warm ones fail (lazily: most points need none)
+    for x0, w in itertools.chain(attempts, ((x, None) for x in starts(boat, tws, twa0, lbx, ubx))):
         tries += 1
         s = solve_point(fast, tws, weights, lbx, ubx, x0, w, sea)
         if s.success:
