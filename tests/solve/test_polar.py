@@ -76,7 +76,7 @@ def test_speed_is_smooth_along_twa(yd41_boat):
     TWA 155-160 deg (a real feature of the table, not a solver jump; a jump between branches
     shows as 20 % or more).
     """
-    p = vpp.solve_polar(yd41_boat, tws=[6, 12, 20], twa=list(range(40, 181, 5)), beat=False, run=False)
+    p = vpp.solve_polar(yd41_boat, tws=[6, 12, 20], twa=list(range(40, 181, 5)), beat=False, run=False, every_set=True)
     a = p.all_sets[p.all_sets["status"] == "ok"]
     for (tws, s), d in a.groupby(["tws_kn", "sail_set"]):
         v = d.sort_values("twa_deg")["boat_speed_kn"].to_numpy()

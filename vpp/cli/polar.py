@@ -28,13 +28,16 @@ from vpp.errors import InputError
               help="Comma-separated output formats: csv, table, json, png, targets (beat/run targets CSV "
                    "+ Expedition polar, heel and leeway tables), expedition, opencpn, qtvlm.")
 @click.option("--sail-set", "sail_sets", multiple=True, help="Only this sail set (repeatable). Default: all.")
+@click.option("--every-set", is_flag=True,
+              help="Solve every sail set at every point (each set's full curve in the PNG's sail chart). Default: "
+                   "a set is left out where it lost by a wide margin at the TWS before.")
 @click.option("--jobs", default=None, type=click.IntRange(1, 64),
               help="Worker processes (default: all cores).")
 @compile_option
 @solve_options
 @reporting_errors
-def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, jobs, compile_nlp, quiet, force, waves_cli,
-          model_pairs):
+def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, every_set, jobs, compile_nlp, quiet, force,
+          waves_cli, model_pairs):
     """Solve the polar of BOAT_FILE and write it to the output folder."""
     from vpp.config import load_boat
     from vpp.io.plot import prepare as prepare_plot
@@ -61,6 +64,7 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, jobs, comp
                     len(sail_sets or boat.sail_sets), jobs, force, quiet)
     with compile_policy(compile_rule(compile_nlp)):
         result = solve_polar(boat, tws, twa, sail_sets=list(sail_sets) or None, jobs=jobs, model=model,
+                             every_set=every_set,
                              waves=waves_from_cli(waves_cli),
                              progress=polar_progress(quiet, len(twa or boat.conditions.twa)),
                              while_solving=prepare_plot if "png" in fmts else None)
@@ -73,7 +77,7 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, jobs, comp
     if not quiet:
         st = result.meta["solver"]
         click.echo(f"{boat.name}: {len(result.table)} points, {result.n_failed} failed "
-                   f"({st['solves']} IPOPT solves, median {st['median_solve_ms']:.1f} ms per point, "
+                   f"({st['solves']} solves, median {st['median_solve_ms']:.1f} ms per point, "
                    f"{st['median_iterations']:.0f} iterations)")
         for p in paths:
             click.echo(f"wrote {p}")

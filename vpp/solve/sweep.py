@@ -17,6 +17,7 @@ import numpy as np
 from vpp import __version__
 from vpp.boat import Boat
 from vpp.model_options import ModelOptions, model_source_hash, resolve_model
+from vpp.solve import set_choice
 from vpp.solve.chatter import base_status
 from vpp.solve.equilibrium import Equilibrium, build_equilibrium, solve_point
 from vpp.solve.result import COLUMNS, Polar
@@ -28,6 +29,7 @@ from vpp.solve.row import (
     Seed,
     applicable,
     grid_sweep,
+    objective,
     optimum,
     record,
 )
@@ -76,22 +78,25 @@ TWS_CHUNKS = 2
 
 def solve_row(boat: Boat, set_name: str, tws: float, twas: Sequence[float], beat: bool, run: bool,
               waves_key=None, sea: tuple[float, float] = (0.0, 1.0), model: ModelOptions | None = None,
-              seed: Seed | None = None) -> tuple[list[dict], Seed]:
+              seed: Seed | None = None, skip: frozenset = frozenset()) -> tuple[list[dict], Seed, dict]:
     """All points of one sail set at one TWS [m/s]: the grid TWAs [rad] (:func:`vpp.solve.row.grid_sweep`),
     then beat and run (:func:`vpp.solve.row.optimum`). ``seed``: the converged points of the previous TWS
-    of this sail set, tried as warm starts after the neighbour TWA. Returns the records and the seed
-    for the next TWS.
+    of this sail set, tried as warm starts after the neighbour TWA. ``skip``: grid TWAs and "beat"/"run"
+    not to solve (:mod:`vpp.solve.set_choice`). Returns the records, the seed for the next TWS (a
+    skipped point keeps ``seed``'s solution) and the converged points' scores by key (speed [m/s] at a
+    grid TWA, VMG [m/s] at "beat" and "run").
 
     ``sea`` = (Hs, Tp) met at this TWS when ``waves_key`` is given; ``model``: the model options (None:
     the boat file's); with ``model.coupled`` trim and sinkage act on the resistance and the crew moves
     fore and aft.
     """
     eq = _equilibrium(boat, set_name, waves_key, model)
-    grid = [a for a in twas if applicable(eq.sail_set, a)]
+    grid = [a for a in twas if applicable(eq.sail_set, a) and a not in skip]
     pts = grid_sweep(eq, tws, grid, sea, seed)
     out = [record(eq, pt, tws, "grid", twa, sea) for twa, pt in pts.items()]
     good = {a: pt.solution for a, pt in pts.items() if pt.solution.success}
-    wanted, optima = {"beat": beat, "run": run}, {}
+    scores = {a: objective(s, (1.0, 0.0)) for a, s in good.items()}
+    wanted, optima = {"beat": beat and "beat" not in skip, "run": run and "run" not in skip}, {}
     for point, rng, w, near in OPTIMA:
         prev = seed.optima.get(point) if seed is not None else None
         pt = optimum(eq, tws, point, rng, w, near, good, sea, prev) if wanted[point] else None
@@ -99,17 +104,51 @@ def solve_row(boat: Boat, set_name: str, tws: float, twas: Sequence[float], beat
             out.append(record(eq, pt, tws, point, near, sea))
             if pt.solution.success:
                 optima[point] = pt.solution
-    return out, Seed(good, optima)
+                scores[point] = objective(pt.solution, w)
+    kept = seed or Seed()
+    grid_seed = {a: s for a, s in kept.grid.items() if a in skip} | good
+    optima_seed = {p: s for p, s in kept.optima.items() if p in skip} | optima
+    return out, Seed(grid_seed, optima_seed), scores
 
 
-def solve_chain(boat: Boat, set_name: str, tws_list: Sequence[float], twas: Sequence[float], beat: bool, run: bool,
-                waves_key, seas: Mapping[float, tuple[float, float]], model: ModelOptions | None) -> list[dict]:
-    """:func:`solve_row` for each TWS [m/s] of ``tws_list`` in turn, each seeded by the one before."""
-    records, seed = [], None
+def solve_chain(boat: Boat, names: Sequence[str], tws_list: Sequence[float], twas: Sequence[float], beat: bool,
+                run: bool, waves_key, seas: Mapping[float, tuple[float, float]], model: ModelOptions | None,
+                every_set: bool = False) -> list[dict]:
+    """The sail sets ``names`` at each TWS [m/s] of ``tws_list`` in turn (:func:`solve_sets_row`), each
+    set seeded by its own solutions at the TWS before; the records in (set, TWS) order."""
+    records: dict[str, list[dict]] = {n: [] for n in names}
+    seeds: dict[str, Seed | None] = dict.fromkeys(names)
+    lost, prev_tws = {}, None
     for t in tws_list:
-        recs, seed = solve_row(boat, set_name, t, twas, beat, run, waves_key, seas[t], model, seed)
-        records += recs
-    return records
+        skip = set() if every_set or prev_tws is None else set_choice.skipped(lost, t - prev_tws)
+        recs, seeds, lost = solve_sets_row(boat, names, t, twas, beat, run, waves_key, seas[t], model, seeds, skip)
+        for n in names:
+            records[n] += recs[n]
+        prev_tws = t
+    return [r for n in names for r in records[n]]
+
+
+def solve_sets_row(boat, names, tws, twas, beat, run, waves_key, sea, model, seeds, skip):
+    """Every sail set of ``names`` at one TWS [m/s] (:func:`solve_row`), leaving out the (set, key) pairs
+    of ``skip``, except where no other set converged at that key: those are solved after.
+    Returns the records and seeds per set, and the row's :func:`vpp.solve.set_choice.deficits`."""
+    recs, scores, new_seeds = {}, {}, {}
+    for n in names:
+        mine = frozenset(k for s, k in skip if s == n)
+        recs[n], new_seeds[n], scores[n] = solve_row(boat, n, tws, twas, beat, run, waves_key, sea, model,
+                                                     seeds[n], mine)
+    for n in names:
+        orphans = {k for s, k in skip if s == n and not any(k in scores[m] for m in names if m != n)}
+        if orphans:  # no other set converged there: solve this one after all, from the same seed
+            more, more_seed, more_scores = solve_row(
+                boat, n, tws, [a for a in twas if a in orphans], beat and "beat" in orphans,
+                run and "run" in orphans, waves_key, sea, model, seeds[n])
+            recs[n] += more
+            scores[n] |= more_scores
+            first = new_seeds[n]
+            new_seeds[n] = Seed({a: v for a, v in first.grid.items() if a not in orphans} | more_seed.grid,
+                                {p: v for p, v in first.optima.items() if p not in orphans} | more_seed.optima)
+    return recs, new_seeds, set_choice.deficits(scores)
 
 
 def _chunks(tws_ms: Sequence[float]) -> list[list[float]]:
@@ -160,7 +199,8 @@ def _failed(grp: pd.DataFrame) -> pd.Series:
 def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[float] | None = None, *,
                 sail_sets: Sequence[str] | None = None, beat: bool = True, run: bool = True, jobs: int = 1,
                 waves="boat", progress: Callable[[int, int], None] | None = None, coupled: bool | None = None,
-                model: ModelOptions | Mapping | None = None, while_solving: Callable[[], object] | None = None) -> Polar:
+                model: ModelOptions | Mapping | None = None, while_solving: Callable[[], object] | None = None,
+                every_set: bool = False) -> Polar:
     """Solve the polar of ``boat``.
 
     Parameters
@@ -168,9 +208,12 @@ def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[fl
     tws : true wind speeds [kn] (default: the boat file's grid).
     twa : true wind angles [deg] (default: the boat file's grid).
     sail_sets : names of the sail sets to solve (default: all); the fastest is reported per point.
+    every_set : solve every sail set at every point. By default a set is not solved at a point where it
+        lost by a wide margin at the TWS before (:mod:`vpp.solve.set_choice`; its ``all_sets`` rows
+        are then missing, the table is the same).
     beat, run : also solve the optimum beat and run angle (VMG maximised over TWA).
-    jobs : worker processes (the chains of TWS rows of each sail set, :data:`TWS_CHUNKS` per set, are shared
-        out; the results do not depend on it).
+    jobs : worker processes (the chains of TWS rows, :data:`TWS_CHUNKS` of them, are shared out; the results
+        do not depend on it).
     waves : a :class:`vpp.waves.polar_term.Waves` (a fixed sea state or a wind sea), None for calm
         water, or "boat" (default) for the boat file's ``waves`` block (calm if it has none). Each
         point feels the mean added resistance at its own speed and heading.
@@ -202,7 +245,7 @@ def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[fl
     t0 = time.perf_counter()
     waves_key, seas, waves_meta = _sea_by_tws(boat, waves, tws_ms)
     records = _solve_rows(boat, names, tws_ms, twa_rad, beat, run, waves_key, seas, model, jobs, progress,
-                          while_solving)
+                          while_solving, every_set)
     wall = time.perf_counter() - t0
     kept = [r.pop("_solution", None) for r in records]
     import pandas as pd
@@ -252,22 +295,23 @@ def _sea_by_tws(boat: Boat, waves, tws_ms: list[float]):
 
 
 def _solve_rows(boat, names, tws_ms, twa_rad, beat, run, waves_key, seas, model, jobs, progress,
-                while_solving=None) -> list[dict]:
-    """The records of every (sail set, TWS) row, in that order: chains of TWS per sail set
-    (:func:`solve_chain`, :data:`TWS_CHUNKS` per set) in this process, or shared out to ``jobs`` forked
+                while_solving=None, every_set=False) -> list[dict]:
+    """The records of every (sail set, TWS) row, in that order: chains of TWS rows of every set
+    (:func:`solve_chain`, :data:`TWS_CHUNKS` of them) in this process, or shared out to ``jobs`` forked
     workers (the NLPs are built first here so the workers inherit them). Meanwhile this process imports
     pandas, which the tables need next, and calls ``while_solving``: forked before, the workers do not
     carry those modules, and the imports cost the parent's idle time instead of the command's."""
-    tasks = [(n, c) for n in names for c in _chunks(tws_ms)]
-    total, done = len(names) * len(tws_ms), 0
+    chunks = _chunks(tws_ms)
+    total, done = len(tws_ms), 0
     records: list[dict] = []
-    if jobs > 1 and len(tasks) > 1:
+    args = (twa_rad, beat, run, waves_key, seas, model, every_set)
+    if jobs > 1 and len(chunks) > 1:
         for n in names:  # build in the parent: forked workers inherit the NLPs instead of rebuilding
             _equilibrium(boat, n, waves_key, model)
-    if jobs <= 1 or len(tasks) == 1:
+    if jobs <= 1 or len(chunks) == 1:
         _prepare(while_solving)
-        for n, c in tasks:
-            records += solve_chain(boat, n, c, twa_rad, beat, run, waves_key, seas, model)
+        for c in chunks:
+            records += solve_chain(boat, names, c, *args)
             done += len(c)
             if progress:
                 progress(done, total)
@@ -275,16 +319,17 @@ def _solve_rows(boat, names, tws_ms, twa_rad, beat, run, waves_key, seas, model,
         ctx = mp.get_context("fork")
         from vpp.util.procs import die_with_parent  # workers exit if this process is killed
 
-        with ProcessPoolExecutor(max_workers=min(jobs, len(tasks)), mp_context=ctx, initializer=die_with_parent,
+        with ProcessPoolExecutor(max_workers=min(jobs, len(chunks)), mp_context=ctx, initializer=die_with_parent,
                                  initargs=(os.getpid(),)) as ex:
-            futs = [ex.submit(solve_chain, boat, n, c, twa_rad, beat, run, waves_key, seas, model) for n, c in tasks]
+            futs = [ex.submit(solve_chain, boat, names, c, *args) for c in chunks]
             _prepare(while_solving)
-            for (_n, c), f in zip(tasks, futs):
+            for c, f in zip(chunks, futs):
                 records += f.result()
                 done += len(c)
                 if progress:
                     progress(done, total)
-    return records
+    order = {n: i for i, n in enumerate(names)}
+    return sorted(records, key=lambda r: order[r["sail_set"]])  # stable: TWS order within each set
 
 
 def _prepare(while_solving) -> None:

@@ -86,8 +86,8 @@ def progress_callback(quiet: bool, label: str, unit: str = "items",
 
 def polar_progress(quiet: bool, n_twa: int, label: str = "solving", stream: TextIO | None = None,
                    beat: bool = True, run: bool = True) -> Callable[[int, int], None] | None:
-    """Progress of :func:`vpp.solve_polar` in points: it reports finished rows (one sail set at one
-    TWS, i.e. ``n_twa`` grid points plus the beat and the run), shown here as points."""
+    """Progress of :func:`vpp.solve_polar` in points: it reports finished TWS rows (every sail set at one
+    TWS, i.e. ``n_twa`` grid points plus the beat and the run of the table), shown here as points."""
     cb = progress_callback(quiet, label, "points", stream)
     if cb is None:
         return None
