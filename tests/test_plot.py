@@ -39,3 +39,34 @@ def test_a_failed_point_leaves_its_set_out_around_it():
     t.loc[(t["sail_set"] == "B") & (t["twa_deg"] == 120.0) & (t["tws_kn"] == 12.0), "status"] = "max_iter"
     x, y, which = crossover_grid(t, ["A", "B"], n_twa=121, n_tws=5)
     assert np.all(which[-1, :] == 0)  # at 12 kn B is unknown beyond 60 deg: A everywhere
+
+
+def test_save_png_writes_what_savefig_draws(tmp_path):
+    """save_png draws the figure itself and encodes it as RGB: the same pixels as matplotlib's savefig
+    at the same resolution (whose RGBA is opaque), in a file PIL reads back at that size."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+    from PIL import Image
+
+    from vpp.io.plot import PNG_DPI, save_png
+
+    def figure():
+        fig, ax = plt.subplots(figsize=(4, 3))
+        ax.plot([0, 1, 2], [1, 3, 2], "o-", label="a curve")
+        ax.set_title("title")
+        ax.legend()
+        return fig
+
+    fig = figure()
+    save_png(fig, tmp_path / "ours.png")
+    plt.close(fig)
+    fig = figure()
+    fig.savefig(tmp_path / "mpl.png", dpi=PNG_DPI)
+    plt.close(fig)
+    ours, theirs = Image.open(tmp_path / "ours.png"), Image.open(tmp_path / "mpl.png")
+    assert ours.mode == "RGB" and ours.size == theirs.size == (4 * PNG_DPI, 3 * PNG_DPI)
+    rgba = np.asarray(theirs)
+    assert (rgba[..., 3] == 255).all()
+    assert np.array_equal(np.asarray(ours), rgba[..., :3])

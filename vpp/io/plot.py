@@ -35,10 +35,23 @@ def prepare() -> None:
     import matplotlib.pyplot  # noqa: F401
 
 
+#: PNG resolution [dots per inch] and zlib level: 1-3 encode the 1540 x 990 polar in ~25 ms against
+#: ~70 ms at Pillow's default 6, for a file about 10 % larger
+PNG_DPI, PNG_COMPRESS_LEVEL = 110, 2
+
+
 def save_png(fig, path) -> Path:
-    """Save a figure as PNG atomically (rendered in memory, then written by temp file + rename)."""
+    """Save a figure as PNG atomically (rendered in memory, then written by temp file + rename).
+
+    The figure is drawn by its Agg canvas at :data:`PNG_DPI`, as ``savefig`` would, and written as RGB
+    without the alpha channel (the figure is opaque): a quarter fewer bytes to compress."""
+    from PIL import Image
+
+    fig.set_dpi(PNG_DPI)
+    fig.canvas.draw()
+    rgba = Image.frombuffer("RGBA", fig.canvas.get_width_height(), fig.canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110)
+    rgba.convert("RGB").save(buf, format="png", compress_level=PNG_COMPRESS_LEVEL)
     return atomic_write_bytes(path, buf.getvalue())
 
 
