@@ -125,7 +125,9 @@ def crossover_grid(all_sets, sets, n_twa: int = 141, n_tws: int = 121):
     """The fastest sail set over a fine TWA x TWS mesh from each set's solved grid points.
 
     Each set's boat speed is interpolated linearly on its (TWS, TWA) grid (a failed or unsolved
-    point leaves that set out of the cells around it). Returns (twa [deg], tws [kn], index of the
+    point leaves that set out of the cells around it; by default a set is not solved where it lost
+    by a wide margin at the TWS before, :mod:`vpp.solve.set_choice`, so its region can end up to
+    one grid step short of the crossover there: ``vpp polar --every-set`` draws every set's own). Returns (twa [deg], tws [kn], index of the
     fastest set per cell, -1 where no set is known), the mesh axes 1-D.
     """
     a = all_sets[(all_sets["point"] == "grid") & (all_sets["status"] == "ok")]
