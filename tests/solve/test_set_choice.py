@@ -24,10 +24,10 @@ def test_deficit_is_the_share_of_the_fastest_sets_score():
 
 
 def test_the_margin_grows_with_the_tws_step():
-    step = 4 * KNOT  # limit 0.02 + 4 x 0.015 = 0.08
-    assert set_choice.skipped({("A5", 1.0): 0.081}, step) == {("A5", 1.0)}
-    assert set_choice.skipped({("A5", 1.0): 0.079}, step) == set()
-    assert set_choice.skipped({("A5", 1.0): 0.079}, 2 * KNOT) == {("A5", 1.0)}  # limit 0.05
+    step = 4 * KNOT  # limit 0.04 + 4 x 0.02 = 0.12
+    assert set_choice.skipped({("A5", 1.0): 0.121}, step) == {("A5", 1.0)}
+    assert set_choice.skipped({("A5", 1.0): 0.119}, step) == set()
+    assert set_choice.skipped({("A5", 1.0): 0.119}, 2 * KNOT) == {("A5", 1.0)}  # limit 0.08
 
 
 @pytest.fixture(scope="module")

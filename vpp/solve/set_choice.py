@@ -11,12 +11,14 @@ before (solved, not itself skipped), it was slower than the point's fastest set 
 then still solves it wherever no other set converged at that point, so a skipped set never turns a
 point into a failure.
 
-The two numbers are a numerical rule, not physics. They were chosen on the full all-sets polars of
-the four ``configs/`` boats and 60 ORC certificates (``benchmarks/set_skipping.py``): how fast a
-set's deficit at a fixed TWA shrinks per knot of TWS (up to ~0.018 per kn, spinnakers in light air
-where a spinnaker's margin over the jib grows quickly) sets the rate, with a margin for the step.
-With the rule, no skipped set would have been the fastest by more than 0.005 kn on those boats,
-and 15 % of the solves are saved. ``solve_polar(every_set=True)`` (``vpp polar --every-set``) solves
+The two numbers are a numerical rule, not physics, chosen on the all-sets polars of the four
+``configs/`` boats and the first 60 boats of the seeded ORC 400 sample, and checked on the whole
+sample (``benchmarks/set_skipping.py``, ``benchmarks/orc_accuracy.py``). A set's deficit at a fixed
+TWA shrinks by up to ~0.02 per knot of TWS on the 60 boats. A first choice of 0.015 per kn plus 0.02
+missed one point of the 36,000 of the ORC sample: a gennaker 7.2 % slower than the spinnaker at
+4 kn, TWA 110, and 1.6 % faster at 6 kn (a swing of 0.044 per kn in the lightest air), skipped
+there. 0.02 per kn plus 0.04 solves it, and would have missed nothing on the 60 boats, for 12 %
+fewer solves instead of 15 %. ``solve_polar(every_set=True)`` (``vpp polar --every-set``) solves
 every set at every point, e.g. for each set's full curve.
 """
 
@@ -27,9 +29,9 @@ from collections.abc import Hashable, Mapping
 from vpp.util.units import KNOT
 
 #: a set is skipped where it lost by more than this share of the winner's speed (VMG), plus ...
-DEFICIT_MARGIN = 0.02
-#: ... this share per m/s of TWS between the row it lost in and this one (0.015 per knot)
-DEFICIT_RATE = 0.015 / KNOT
+DEFICIT_MARGIN = 0.04
+#: ... this share per m/s of TWS between the row it lost in and this one (0.02 per knot)
+DEFICIT_RATE = 0.02 / KNOT
 
 
 def deficits(scores: Mapping[str, Mapping[Hashable, float]]) -> dict[tuple[str, Hashable], float]:
@@ -49,7 +51,7 @@ def skipped(previous: Mapping[tuple[str, Hashable], float], tws_step: float) -> 
     (:func:`deficits`), ``tws_step`` [m/s] before, exceeds :data:`DEFICIT_MARGIN` +
     :data:`DEFICIT_RATE` x ``tws_step``.
 
-    >>> sorted(skipped({("A5", "run"): 0.19, ("A2", "run"): 0.0, ("upwind", "run"): 0.04}, 2 * KNOT))
+    >>> sorted(skipped({("A5", "run"): 0.19, ("A2", "run"): 0.0, ("upwind", "run"): 0.07}, 2 * KNOT))
     [('A5', 'run')]
     """
     limit = DEFICIT_MARGIN + DEFICIT_RATE * abs(tws_step)
