@@ -35,8 +35,8 @@ def prepare() -> None:
     import matplotlib.pyplot  # noqa: F401
 
 
-#: PNG resolution [dots per inch] and zlib level: 1-3 encode the 1540 x 990 polar in ~25 ms against
-#: ~70 ms at Pillow's default 6, for a file about 10 % larger
+#: PNG resolution [dots per inch] and zlib level: RGB at level 2 encodes the 1540 x 990 polar in
+#: 25-40 ms against 50-100 ms for RGBA at Pillow's default 6, in a file no larger (152 against 155 kB)
 PNG_DPI, PNG_COMPRESS_LEVEL = 110, 2
 
 
