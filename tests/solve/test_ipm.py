@@ -119,3 +119,14 @@ def test_ipopt_takes_over_where_the_compiled_solver_gives_up(cache):
     ref = solve_point(dataclasses.replace(eq, ipm=None), 12 * KNOT, (1.0, 0.0), lbx, ubx, x0)
     assert s.success and s.status == ref.status and s.iterations == ref.iterations
     np.testing.assert_array_equal(s.x, ref.x)
+
+
+def test_without_the_fallback_the_compiled_solvers_failure_is_returned(cache):
+    with cc.compile_policy("always"):
+        eq = build_equilibrium(YD41, YD41.sail_set("upwind"))
+    gives_up = dataclasses.replace(eq, ipm=lambda *a, **k: IpmResult("Search_Direction_Becomes_Too_Small", False,
+                                                                     np.zeros(NX), np.zeros(NX), np.zeros(6), 3))
+    lbx, ubx = bounds(YD41, 45 * DEG, 45 * DEG, coupled=eq.coupled)
+    s = solve_point(gives_up, 12 * KNOT, (1.0, 0.0), lbx, ubx, initial_guess(YD41, 12 * KNOT, 45 * DEG),
+                    ipopt_fallback=False)
+    assert not s.success and s.status == "Search_Direction_Becomes_Too_Small" and s.iterations == 3

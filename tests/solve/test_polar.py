@@ -139,7 +139,7 @@ def test_all_example_boats_converge_on_a_coarse_grid():
 
 
 def test_failed_point_is_a_nan_row_with_status(yd41_boat, monkeypatch):
-    def fail(eq, tws, weights, lbx, ubx, x0, warm=None, sea=(0.0, 1.0)):
+    def fail(eq, tws, weights, lbx, ubx, x0, warm=None, sea=(0.0, 1.0), **kw):
         return Solution(x=np.full(len(INDEX), np.nan), success=False, status="Maximum_Iterations_Exceeded",
                         iterations=300)
 
@@ -154,11 +154,11 @@ def test_retry_recovers_from_a_failed_warm_start(yd41_boat, monkeypatch):
     real = row_module.solve_point
     calls = {"n": 0}
 
-    def flaky(eq, tws, weights, lbx, ubx, x0, warm=None, sea=(0.0, 1.0)):
+    def flaky(eq, tws, weights, lbx, ubx, x0, warm=None, sea=(0.0, 1.0), **kw):
         calls["n"] += 1
         if calls["n"] == 2:
             return Solution(x=np.full(len(INDEX), np.nan), success=False, status="Restoration_Failed", iterations=5)
-        return real(eq, tws, weights, lbx, ubx, x0, warm, sea)
+        return real(eq, tws, weights, lbx, ubx, x0, warm, sea, **kw)
 
     monkeypatch.setattr(row_module, "solve_point", flaky)
     p = vpp.solve_polar(yd41_boat, tws=[10], twa=[80, 90], sail_sets=["upwind"], beat=False, run=False)

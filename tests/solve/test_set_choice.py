@@ -69,12 +69,12 @@ def test_a_skipped_set_is_solved_where_no_other_converged(yd41_boat, monkeypatch
     """With the spinnakers failing at 8 kn, TWA 150, the jib set skipped there is solved after all."""
     real = row_module.solve_point
 
-    def spinnakers_fail(eq, tws, weights, lbx, ubx, x0, warm=None, sea=(0.0, 1.0)):
+    def spinnakers_fail(eq, tws, weights, lbx, ubx, x0, warm=None, sea=(0.0, 1.0), **kw):
         at = math.isclose(tws, 8 * KNOT) and math.isclose(lbx[INDEX["twa"]], 150 * DEG) and lbx[INDEX["twa"]] == ubx[
             INDEX["twa"]]
         if at and eq.sail_set.has_spinnaker:
             return Solution(x=np.full(len(INDEX), np.nan), success=False, status="Restoration_Failed", iterations=5)
-        return real(eq, tws, weights, lbx, ubx, x0, warm, sea)
+        return real(eq, tws, weights, lbx, ubx, x0, warm, sea, **kw)
 
     monkeypatch.setattr(row_module, "solve_point", spinnakers_fail)
     p = vpp.solve_polar(yd41_boat, jobs=1, beat=False, run=False, **GRID)

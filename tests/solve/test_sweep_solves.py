@@ -10,7 +10,9 @@ import pytest
 
 import vpp
 from vpp.solve import row
-from vpp.solve.variables import INDEX
+from vpp.solve.equilibrium import Solution
+from vpp.solve.sweep import _equilibrium
+from vpp.solve.variables import INDEX, bounds
 from vpp.util.units import DEG, KNOT
 
 CONFIGS = Path(__file__).resolve().parents[2] / "configs"
@@ -76,3 +78,22 @@ def test_solutions_are_the_table_rows(yd41):
         assert s.x[INDEX["twa"]] / DEG == pytest.approx(r["twa_deg"], abs=1e-9)
         assert s.x[INDEX["heel"]] / DEG == pytest.approx(r["heel_deg"], abs=1e-12)
         assert len(s.lam_x) == len(INDEX) and len(s.lam_g) == 6
+
+
+def test_ipopt_backs_up_only_the_last_start(yd41, monkeypatch):
+    """Where every start of a point fails, only the last one (and the full-budget re-run) may fall back
+    to IPOPT: the earlier ones leave a give-up of the compiled solver to the next start."""
+    flags = []
+
+    def fails(eq, tws, weights, lbx, ubx, x0, warm=None, sea=(0.0, 1.0), *, ipopt_fallback=True):
+        flags.append(ipopt_fallback)
+        return Solution(x=np.full(len(INDEX), np.nan), success=False, status="Maximum_Iterations_Exceeded",
+                        iterations=40)
+
+    monkeypatch.setattr(row, "solve_point", fails)
+    eq = _equilibrium(yd41, "upwind")
+    lbx, ubx = bounds(yd41, 90 * DEG, 90 * DEG, coupled=eq.model.coupled)
+    s, tries = row.solve_with_retries(eq, yd41, 10 * KNOT, 90 * DEG, (1.0, 0.0), lbx, ubx, (), (0.0, 1.0))
+    n_starts = len(list(row.starts(yd41, 10 * KNOT, 90 * DEG, lbx, ubx)))
+    assert tries == n_starts + 1 and not s.success
+    assert flags == [False] * (n_starts - 1) + [True, True]  # the last start, then the full-budget re-run

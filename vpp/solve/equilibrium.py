@@ -358,16 +358,19 @@ class Solution:
 
 
 def solve_point(eq: Equilibrium, tws: float, weights: tuple[float, float], lbx, ubx, x0,
-                warm: Solution | None = None, sea: tuple[float, float] = (0.0, 1.0)) -> Solution:
+                warm: Solution | None = None, sea: tuple[float, float] = (0.0, 1.0), *,
+                ipopt_fallback: bool = True) -> Solution:
     """Solve one point from ``x0`` (physical units), warm-started from ``warm`` if given.
-    ``sea`` = (Hs [m], Tp [s]) of the sea state (ignored in calm water)."""
+    ``sea`` = (Hs [m], Tp [s]) of the sea state (ignored in calm water). Where the compiled solver
+    gives up, IPOPT runs from the same start; with ``ipopt_fallback=False`` the compiled solver's
+    failure is returned instead (the caller has another start to try)."""
     args = {"x0": np.asarray(x0) / SCALE, "p": eq.parameters(tws, weights, sea), "lbx": lbx / SCALE, "ubx": ubx / SCALE,
             "lbg": 0.0, "ubg": 0.0}
     solver = eq.solver_cold
     if warm is not None and warm.lam_x is not None:
         args |= {"x0": np.clip(warm.x, lbx, ubx) / SCALE, "lam_x0": warm.lam_x, "lam_g0": warm.lam_g}
         solver = eq.solver_warm
-    if eq.ipm is not None and (s := _ipm_solve(eq.ipm, args, lbx, ubx, eq.max_iter)) is not None:
+    if eq.ipm is not None and (s := _ipm_solve(eq.ipm, args, lbx, ubx, eq.max_iter, ipopt_fallback)) is not None:
         return s
     with captured_casadi_warnings() as chatter:  # NaN warnings: once in the status, not hundreds of lines
         r = solver(**args)
@@ -382,16 +385,20 @@ def solve_point(eq: Equilibrium, tws: float, weights: tuple[float, float], lbx, 
                     seconds=float(st.get("t_wall_total", 0.0)))
 
 
-def _ipm_solve(ipm: CompiledIpm, args: dict, lbx, ubx, max_iter: int) -> Solution | None:
+def _ipm_solve(ipm: CompiledIpm, args: dict, lbx, ubx, max_iter: int, fallback: bool = True) -> Solution | None:
     """The compiled interior-point solver from IPOPT's arguments. None where it gives up for want of
-    what it leaves out (restoration phase and the like): the caller then runs IPOPT from the same start.
-    Out of iterations it is a failed solve as IPOPT's would be, since it follows IPOPT's iterates."""
+    what it leaves out (restoration phase and the like) and ``fallback``: the caller then runs IPOPT
+    from the same start; without ``fallback`` that failure is returned. Out of iterations it is a
+    failed solve as IPOPT's would be, since it follows IPOPT's iterates."""
     t0 = time.perf_counter()
     r = ipm(args["x0"], args["p"], args["lbx"], args["ubx"], args.get("lam_x0"), args.get("lam_g0"), max_iter=max_iter)
     x = np.clip(r.x * SCALE, lbx, ubx)
     ran_out = r.status == "Maximum_Iterations_Exceeded"
     if not ((r.success or ran_out) and np.all(np.isfinite(x))):
-        return None
+        if fallback:
+            return None
+        return Solution(x=x, success=False, status=r.status, iterations=r.iterations,
+                        seconds=time.perf_counter() - t0)
     return Solution(x=x, success=r.success, status=r.status, iterations=r.iterations, lam_x=r.lam_x, lam_g=r.lam_g,
                     seconds=time.perf_counter() - t0)
 

@@ -117,13 +117,23 @@ def solve_with_retries(eq: Equilibrium, boat: Boat, tws: float, twa0: float, wei
                        warms: Sequence[Solution | None], sea) -> tuple[Solution, int]:
     """Solve from each converged warm start in turn, then from the cold :func:`starts`, each capped at
     :data:`ITERATION_CAP` iterations; if all fail, the first that ran out of iterations once more with
-    IPOPT's full limit. The first success, else the last failure, and the number of solves."""
+    IPOPT's full limit. The first success, else the last failure, and the number of solves.
+
+    Where the compiled solver (``ipm.c``) gives up on an attempt that is not the last, the next start
+    is tried instead of IPOPT from the same one: on 30 ORC sample boats IPOPT converged there once in
+    227 tries, at ~13 ms a try (18 % of those boats' time). The last start and the full-budget re-run
+    keep the fallback (as do the backward probes and the free-angle starts, single solves), so where
+    every start fails the status is still IPOPT's word (``no_way`` needs it)."""
     fast, tries, s, slow = capped(eq), 0, None, None
     attempts = [(w.x, w) for w in warms if w is not None and w.success]
     # the cold starts are made only when the warm ones fail (lazily: most points need none)
-    for x0, w in itertools.chain(attempts, ((x, None) for x in starts(boat, tws, twa0, lbx, ubx))):
+    candidates = itertools.chain(attempts, ((x, None) for x in starts(boat, tws, twa0, lbx, ubx)))
+    following = next(candidates, None)
+    while following is not None:
+        (x0, w), following = following, next(candidates, None)
         tries += 1
-        s = solve_point(fast, tws, weights, lbx, ubx, x0, w, sea)
+        # where the compiled solver gives up, IPOPT is run from the last start only (see above)
+        s = solve_point(fast, tws, weights, lbx, ubx, x0, w, sea, ipopt_fallback=following is None)
         if s.success:
             return s, tries
         if slow is None and s.status == "Maximum_Iterations_Exceeded":
