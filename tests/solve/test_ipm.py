@@ -108,13 +108,19 @@ def test_equilibrium_solves_match_ipopt_on_the_yd41(cache):
         prev = a
 
 
-def test_ipopt_takes_over_where_the_compiled_solver_gives_up(cache):
+def _giving_up_at_45_deg():
+    """The YD-41 upwind NLP (compiled), the same with a compiled solver that always gives up, and the
+    bounds and cold start of TWA 45 deg."""
     with cc.compile_policy("always"):
         eq = build_equilibrium(YD41, YD41.sail_set("upwind"))
     gives_up = dataclasses.replace(eq, ipm=lambda *a, **k: IpmResult("Search_Direction_Becomes_Too_Small", False,
                                                                      np.zeros(NX), np.zeros(NX), np.zeros(6), 3))
     lbx, ubx = bounds(YD41, 45 * DEG, 45 * DEG, coupled=eq.coupled)
-    x0 = initial_guess(YD41, 12 * KNOT, 45 * DEG)
+    return eq, gives_up, lbx, ubx, initial_guess(YD41, 12 * KNOT, 45 * DEG)
+
+
+def test_ipopt_takes_over_where_the_compiled_solver_gives_up(cache):
+    eq, gives_up, lbx, ubx, x0 = _giving_up_at_45_deg()
     s = solve_point(gives_up, 12 * KNOT, (1.0, 0.0), lbx, ubx, x0)
     ref = solve_point(dataclasses.replace(eq, ipm=None), 12 * KNOT, (1.0, 0.0), lbx, ubx, x0)
     assert s.success and s.status == ref.status and s.iterations == ref.iterations
@@ -122,11 +128,6 @@ def test_ipopt_takes_over_where_the_compiled_solver_gives_up(cache):
 
 
 def test_without_the_fallback_the_compiled_solvers_failure_is_returned(cache):
-    with cc.compile_policy("always"):
-        eq = build_equilibrium(YD41, YD41.sail_set("upwind"))
-    gives_up = dataclasses.replace(eq, ipm=lambda *a, **k: IpmResult("Search_Direction_Becomes_Too_Small", False,
-                                                                     np.zeros(NX), np.zeros(NX), np.zeros(6), 3))
-    lbx, ubx = bounds(YD41, 45 * DEG, 45 * DEG, coupled=eq.coupled)
-    s = solve_point(gives_up, 12 * KNOT, (1.0, 0.0), lbx, ubx, initial_guess(YD41, 12 * KNOT, 45 * DEG),
-                    ipopt_fallback=False)
+    _, gives_up, lbx, ubx, x0 = _giving_up_at_45_deg()
+    s = solve_point(gives_up, 12 * KNOT, (1.0, 0.0), lbx, ubx, x0, ipopt_fallback=False)
     assert not s.success and s.status == "Search_Direction_Becomes_Too_Small" and s.iterations == 3
