@@ -394,12 +394,11 @@ def _ipm_solve(ipm: CompiledIpm, args: dict, lbx, ubx, max_iter: int, fallback: 
     r = ipm(args["x0"], args["p"], args["lbx"], args["ubx"], args.get("lam_x0"), args.get("lam_g0"), max_iter=max_iter)
     x = np.clip(r.x * SCALE, lbx, ubx)
     ran_out = r.status == "Maximum_Iterations_Exceeded"
-    if not ((r.success or ran_out) and np.all(np.isfinite(x))):
-        if fallback:
-            return None
-        return Solution(x=x, success=False, status=r.status, iterations=r.iterations,
-                        seconds=time.perf_counter() - t0)
-    return Solution(x=x, success=r.success, status=r.status, iterations=r.iterations, lam_x=r.lam_x, lam_g=r.lam_g,
+    usable = bool((r.success or ran_out) and np.all(np.isfinite(x)))
+    if not usable and fallback:
+        return None
+    return Solution(x=x, success=r.success and usable, status=r.status, iterations=r.iterations,
+                    lam_x=r.lam_x if usable else None, lam_g=r.lam_g if usable else None,
                     seconds=time.perf_counter() - t0)
 
 

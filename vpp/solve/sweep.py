@@ -115,17 +115,17 @@ def solve_chain(boat: Boat, names: Sequence[str], tws_list: Sequence[float], twa
                 run: bool, waves_key, seas: Mapping[float, tuple[float, float]], model: ModelOptions | None,
                 every_set: bool = False) -> list[dict]:
     """The sail sets ``names`` at each TWS [m/s] of ``tws_list`` in turn (:func:`solve_sets_row`), each
-    set seeded by its own solutions at the TWS before; the records in (set, TWS) order."""
-    records: dict[str, list[dict]] = {n: [] for n in names}
+    set seeded by its own solutions at the TWS before; the records row by row (:func:`_solve_rows`
+    puts them in set order)."""
+    records: list[dict] = []
     seeds: dict[str, Seed | None] = dict.fromkeys(names)
     lost, prev_tws = {}, None
     for t in tws_list:
         skip = set() if every_set or prev_tws is None else set_choice.skipped(lost, t - prev_tws)
         recs, seeds, lost = solve_sets_row(boat, names, t, twas, beat, run, waves_key, seas[t], model, seeds, skip)
-        for n in names:
-            records[n] += recs[n]
+        records += [r for n in names for r in recs[n]]
         prev_tws = t
-    return [r for n in names for r in records[n]]
+    return records
 
 
 def solve_sets_row(boat, names, tws, twas, beat, run, waves_key, sea, model, seeds, skip):
