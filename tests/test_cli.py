@@ -70,3 +70,37 @@ def test_usage_errors_are_one_line_with_exit_2():
         r = run(*args)
         lines = [x for x in r.output.splitlines() if x.strip()]
         assert r.exit_code == 2 and len(lines) == 1 and lines[0].startswith("error: "), (args, r.output)
+
+
+def _console_script(*args: str):
+    """``vpp ARGS`` through the console script's entry point, in a process of its own; an exit handler
+    reports the collector's state after :func:`vpp.cli.run` has returned."""
+    import subprocess
+    import sys
+
+    code = ("import atexit, gc, sys\n"
+            "atexit.register(lambda: print('gc', gc.get_freeze_count() > 0, gc.get_threshold()[0]))\n"
+            f"sys.argv = ['vpp', *{list(args)!r}]\n"
+            "from vpp.cli import run\n"
+            "run()\n")
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+
+
+def test_the_console_script_is_run_and_keeps_exit_codes_and_errors():
+    """`vpp` calls vpp.cli.run: the same output and exit codes as main, a heap frozen before exit and
+    the raised young-generation threshold (library callers keep Python's)."""
+    from importlib.metadata import entry_points
+
+    from vpp.cli import GC_YOUNG_THRESHOLD
+
+    (ep,) = [e for e in entry_points(group="console_scripts") if e.name == "vpp" and e.dist.name == "vpp-yacht"]
+    assert ep.value == "vpp.cli:run"
+    ok = _console_script("--version")
+    assert ok.returncode == 0 and __version__ in ok.stdout
+    assert f"gc True {GC_YOUNG_THRESHOLD}" in ok.stdout
+    bad = _console_script("check", str(CONFIGS / "no-such-boat.yaml"))
+    assert bad.returncode != 0 and bad.stderr.startswith("error:") and len(bad.stderr.strip().splitlines()) == 1
+    assert "gc True" in bad.stdout
+    import gc
+
+    assert gc.get_threshold()[0] != GC_YOUNG_THRESHOLD  # this process called main only

@@ -8,6 +8,7 @@ the command bodies so ``vpp --help`` and ``vpp check`` start fast."""
 
 from __future__ import annotations
 
+import gc
 import sys
 
 import click
@@ -58,3 +59,23 @@ def _register_commands():
 
 
 _register_commands()
+
+
+#: the young-generation threshold of the cyclic garbage collector in a ``vpp`` process (Python's default: 700)
+GC_YOUNG_THRESHOLD = 50_000
+
+
+def run() -> None:
+    """The ``vpp`` console script and ``python -m vpp.cli``: :func:`main`, in a process of its own.
+
+    The imports leave a large heap of long-lived objects (numpy, casadi, pandas, matplotlib), and the
+    cyclic collector traverses it again and again: at Python's default thresholds that is ~0.15 s of a
+    0.5 s command, and the interpreter's collections at exit another ~0.3 s. So a ``vpp`` process
+    collects less often, and freezes its heap before it exits (refcounting and finalizers still run;
+    only the exit's search for cycles in a heap about to be released is skipped). Library callers and
+    ``CliRunner`` tests call :func:`main` and keep their own collector settings."""
+    gc.set_threshold(GC_YOUNG_THRESHOLD, *gc.get_threshold()[1:])
+    try:
+        main()
+    finally:
+        gc.freeze()

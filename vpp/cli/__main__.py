@@ -1,5 +1,5 @@
 """``python -m vpp.cli``."""
 
-from vpp.cli import main
+from vpp.cli import run
 
-main()
+run()
