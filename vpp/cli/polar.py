@@ -41,7 +41,8 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, every_set,
     """Solve the polar of BOAT_FILE and write it to the output folder."""
     from vpp.config import load_boat
     from vpp.io.plot import prepare as prepare_plot
-    from vpp.io.polar_io import WRITERS, write_polar
+    from vpp.io.plot_process import plotter
+    from vpp.io.polar_io import WRITERS
     from vpp.solve import solve_polar
     from vpp.solve.compile import compile_policy
     from vpp.util.progress import polar_progress
@@ -62,18 +63,13 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, every_set,
     jobs = jobs or os.cpu_count() or 1
     check_grid_size(len(tws or boat.conditions.tws), len(twa or boat.conditions.twa),
                     len(sail_sets or boat.sail_sets), jobs, force, quiet)
-    with compile_policy(compile_rule(compile_nlp)):
-        result = solve_polar(boat, tws, twa, sail_sets=list(sail_sets) or None, jobs=jobs, model=model,
-                             every_set=every_set,
-                             waves=waves_from_cli(waves_cli),
-                             progress=polar_progress(quiet, len(twa or boat.conditions.twa)),
-                             while_solving=prepare_plot if "png" in fmts else None)
-    try:
-        paths = write_polar(result, out_dir, fmts)
-    except OSError as e:
-        raise InputError(f"--out = {out_dir}: cannot write there ({e.strerror or e})") from None
-    except ValueError as e:  # a navigation format that cannot hold this polar (e.g. qtvlm, failed points)
-        raise InputError(f"--format: {e}") from None
+    with plotter("png" in fmts) as plot:  # it imports matplotlib on the other core while this process solves
+        with compile_policy(compile_rule(compile_nlp)):
+            result = solve_polar(boat, tws, twa, sail_sets=list(sail_sets) or None, jobs=jobs, model=model,
+                                 every_set=every_set, waves=waves_from_cli(waves_cli),
+                                 progress=polar_progress(quiet, len(twa or boat.conditions.twa)),
+                                 while_solving=prepare_plot if "png" in fmts and plot is None else None)
+        paths = _write(result, out_dir, fmts, {"png": plot.write} if plot else None)
     if not quiet:
         st = result.meta["solver"]
         click.echo(f"{boat.name}: {len(result.table)} points, {result.n_failed} failed "
@@ -84,6 +80,18 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, every_set,
     for w in result.meta.get("warnings", []):
         click.echo(f"warning: {w}", err=True)
     exit_for_failed_points(result.n_failed, boat.name)
+
+
+def _write(result, out_dir, fmts, writers):
+    """:func:`vpp.io.polar_io.write_polar`, its errors as one-line input errors."""
+    from vpp.io.polar_io import write_polar
+
+    try:
+        return write_polar(result, out_dir, fmts, writers=writers)
+    except OSError as e:
+        raise InputError(f"--out = {out_dir}: cannot write there ({e.strerror or e})") from None
+    except ValueError as e:  # a navigation format that cannot hold this polar (e.g. qtvlm, failed points)
+        raise InputError(f"--format: {e}") from None
 
 
 COMMANDS = (polar,)

@@ -9,6 +9,9 @@
 * the sail crossover chart: the fastest sail set over TWA x TWS as coloured regions, each set's
   speed interpolated linearly between the solved grid points, with the beat and run angles drawn
   over it and the solved points dotted.
+
+The drawing reads the columns of :data:`PLOT_COLUMNS` as numpy arrays (:func:`plot_columns`), not
+DataFrames, so a process that only draws needs no pandas (:mod:`vpp.io.plot_process`).
 """
 
 from __future__ import annotations
@@ -27,8 +30,9 @@ SET_COLORS = ("#4c72b0", "#dd8452", "#55a868", "#c44e52", "#8172b3", "#937860", 
 
 
 def prepare() -> None:
-    """Import matplotlib for :func:`plot_polar` ahead of it (0.35-0.7 s): ``vpp polar`` does so while its
-    workers solve (:func:`vpp.solve.solve_polar`'s ``while_solving``)."""
+    """Import matplotlib for :func:`plot_polar` ahead of it (0.35-0.7 s): ``vpp polar``'s plotting process
+    does so while the command solves (:mod:`vpp.io.plot_process`; where it cannot fork, the command
+    itself does, as :func:`vpp.solve.solve_polar`'s ``while_solving``)."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -99,40 +103,64 @@ def _tws_colors(tws):
     return {t: cmap(0.9 * i / max(1, len(tws) - 1)) for i, t in enumerate(tws)}
 
 
-def _draw_polar(ax, polar, sets, colors) -> None:
-    df = polar.table[polar.table["status"] == "ok"]
+#: the columns of a polar's ``table`` and ``all_sets`` that the plots read
+PLOT_COLUMNS = ("tws_kn", "twa_deg", "point", "sail_set", "boat_speed_kn", "status")
+
+
+def plot_columns(table) -> dict[str, np.ndarray]:
+    """The :data:`PLOT_COLUMNS` of a table (a DataFrame, or a mapping of column name to values) as numpy
+    arrays: what the drawing below reads, so that it needs no pandas (:mod:`vpp.io.plot_process`)."""
+    return {c: np.asarray(table[c]) for c in PLOT_COLUMNS}
+
+
+def _rows(cols: dict, mask) -> dict[str, np.ndarray]:
+    return {c: v[mask] for c, v in cols.items()}
+
+
+def _by_tws(cols: dict) -> dict[str, np.ndarray]:
+    return _rows(cols, np.argsort(cols["tws_kn"], kind="stable"))
+
+
+def _draw_polar(ax, table: dict, sets, colors) -> None:
+    df = _rows(table, table["status"] == "ok")
     markers = dict(zip(sets, MARKERS))
     for t, color in colors.items():
-        d = df[np.isclose(df["tws_kn"], t)]
+        d = _rows(df, np.isclose(df["tws_kn"], t))
         x, y = smooth_curve(d["twa_deg"], d["boat_speed_kn"])
         ax.plot(np.radians(x), y, "-", color=color, lw=1.8, label=f"{t:g} kn")
-        for s, g in d[d["point"] == "grid"].groupby("sail_set"):
-            ax.plot(np.radians(g["twa_deg"]), g["boat_speed_kn"], markers.get(s, "o"), color=color, ms=6.5,
-                    mec="k", mew=0.6)
+        grid = _rows(d, d["point"] == "grid")
+        for s in sorted({s for s in grid["sail_set"] if isinstance(s, str)}):
+            g = _rows(grid, grid["sail_set"] == s)
+            ax.plot(np.radians(g["twa_deg"].astype(float)), g["boat_speed_kn"], markers.get(s, "o"), color=color,
+                    ms=6.5, mec="k", mew=0.6)
         if len(x):  # TWS label on the curve, at the angle nearest 140 deg (curves spread most there)
             k = int(np.argmin(np.abs(x - 140.0)))
             ax.annotate(f"{t:g}", (np.radians(x[k]), y[k]), xytext=(4, 0), textcoords="offset points",
                         fontsize=8, color=color, fontweight="bold", va="center")
     for pt, mk, label in (("beat", "^", "beat (best VMG)"), ("run", "v", "run (best VMG)")):
-        e = df[df["point"] == pt].sort_values("tws_kn")
-        ax.plot(np.radians(e["twa_deg"]), e["boat_speed_kn"], "--", color="0.35", lw=1.0)
-        ax.plot(np.radians(e["twa_deg"]), e["boat_speed_kn"], mk, color="w", mec="k", mew=1.2, ms=9, label=label)
-    vmax = float(df["boat_speed_kn"].max()) if len(df) else 1.0
+        e = _by_tws(_rows(df, df["point"] == pt))
+        ax.plot(np.radians(e["twa_deg"].astype(float)), e["boat_speed_kn"], "--", color="0.35", lw=1.0)
+        ax.plot(np.radians(e["twa_deg"].astype(float)), e["boat_speed_kn"], mk, color="w", mec="k", mew=1.2, ms=9,
+                label=label)
+    vmax = float(np.max(df["boat_speed_kn"])) if len(df["boat_speed_kn"]) else 1.0
     speed_axis(ax, vmax)
 
 
 def crossover_grid(all_sets, sets, n_twa: int = 141, n_tws: int = 121):
     """The fastest sail set over a fine TWA x TWS mesh from each set's solved grid points.
 
-    Each set's boat speed is interpolated linearly on its (TWS, TWA) grid (a failed or unsolved
+    ``all_sets`` is a polar's ``all_sets`` (a DataFrame, or a mapping of its columns). Each set's boat
+    speed is interpolated linearly on its (TWS, TWA) grid (a failed or unsolved
     point leaves that set out of the cells around it; by default a set is not solved where it lost
     by a wide margin at the TWS before, :mod:`vpp.solve.set_choice`, so its region can end up to
     one grid step short of the crossover there: ``vpp polar --every-set`` draws every set's own). Returns (twa [deg], tws [kn], index of the
     fastest set per cell, -1 where no set is known), the mesh axes 1-D.
     """
-    a = all_sets[(all_sets["point"] == "grid") & (all_sets["status"] == "ok")]
-    tws = np.unique(all_sets["tws_kn"].to_numpy(float))
-    twa = np.unique(all_sets.loc[all_sets["point"] == "grid", "twa_deg"].to_numpy(float))
+    cols = plot_columns(all_sets)
+    grid = cols["point"] == "grid"
+    a = _rows(cols, grid & (cols["status"] == "ok"))
+    tws = np.unique(cols["tws_kn"].astype(float))
+    twa = np.unique(cols["twa_deg"][grid].astype(float))
     x = np.linspace(twa[0], twa[-1], n_twa)
     y = np.linspace(tws[0], tws[-1], n_tws)
     best = np.full((n_tws, n_twa), -np.inf)
@@ -141,33 +169,33 @@ def crossover_grid(all_sets, sets, n_twa: int = 141, n_tws: int = 121):
         return x, y, which
     yy, xx = np.meshgrid(y, x, indexing="ij")
     for k, s in enumerate(sets):
-        g = a[a["sail_set"] == s]
+        g = _rows(a, a["sail_set"] == s)
         table = np.full((tws.size, twa.size), np.nan)
-        table[np.searchsorted(tws, g["tws_kn"].to_numpy(float)), np.searchsorted(twa, g["twa_deg"].to_numpy(float))] = \
-            g["boat_speed_kn"].to_numpy(float)
+        table[np.searchsorted(tws, g["tws_kn"].astype(float)), np.searchsorted(twa, g["twa_deg"].astype(float))] = \
+            g["boat_speed_kn"].astype(float)
         v = bilinear(tws, twa, table, yy, xx)
         faster = np.isfinite(v) & (v > best)
         best[faster], which[faster] = v[faster], k
     return x, y, which
 
 
-def _draw_sail_chart(ax, polar, sets) -> None:
+def _draw_sail_chart(ax, table: dict, all_sets: dict, sets) -> None:
     from matplotlib.colors import BoundaryNorm, ListedColormap
     from matplotlib.patches import Patch
 
-    x, y, which = crossover_grid(polar.all_sets, sets)
+    x, y, which = crossover_grid(all_sets, sets)
     cmap = ListedColormap(["#f0f0f0"] + [SET_COLORS[k % len(SET_COLORS)] for k in range(len(sets))])
     ax.pcolormesh(x, y, which, cmap=cmap, norm=BoundaryNorm(np.arange(-1.5, len(sets)), cmap.N), shading="nearest",
                   alpha=0.85)
     if len(sets) > 1:
         ax.contour(x, y, which, levels=np.arange(-0.5, len(sets) - 1), colors="k", linewidths=0.8)
-    g = polar.all_sets[polar.all_sets["point"] == "grid"]
-    ax.plot(g["twa_deg"], g["tws_kn"], ".", color="k", ms=3)
-    t = polar.table[polar.table["status"] == "ok"]
+    g = _rows(all_sets, all_sets["point"] == "grid")
+    ax.plot(g["twa_deg"].astype(float), g["tws_kn"].astype(float), ".", color="k", ms=3)
+    t = _rows(table, table["status"] == "ok")
     for pt, style in (("beat", "-"), ("run", "--")):
-        e = t[t["point"] == pt].sort_values("tws_kn")
-        ax.plot(e["twa_deg"], e["tws_kn"], style, color="k", lw=1.5, label=f"{pt} angle")
-    ax.set_xlim(min(x[0], t["twa_deg"].min() if len(t) else x[0]) - 2, 180)
+        e = _by_tws(_rows(t, t["point"] == pt))
+        ax.plot(e["twa_deg"].astype(float), e["tws_kn"].astype(float), style, color="k", lw=1.5, label=f"{pt} angle")
+    ax.set_xlim(min(x[0], float(np.min(t["twa_deg"])) if len(t["twa_deg"]) else x[0]) - 2, 180)
     ax.set_ylim(y[0], y[-1])
     ax.set_xlabel("TWA [deg]")
     ax.set_ylabel("TWS [kn]")
@@ -181,11 +209,22 @@ def _draw_sail_chart(ax, polar, sets) -> None:
 
 def plot_polar(polar, path) -> Path:
     """Polar plot (left, TWS legend beside it) and sail crossover chart (right) into one PNG."""
+    return plot_polar_columns(*plot_arguments(polar), path)
+
+
+def plot_arguments(polar) -> tuple:
+    """(boat name, sail sets, table columns, all-sets columns): :func:`plot_polar_columns`'s arguments
+    before the path, numpy arrays and strings only."""
+    sets = list(polar.meta.get("sail_sets") or sorted(s for s in polar.all_sets["sail_set"].dropna().unique() if s))
+    return polar.boat_name, sets, plot_columns(polar.table), plot_columns(polar.all_sets)
+
+
+def plot_polar_columns(boat_name: str, sets, table: dict, all_sets: dict, path) -> Path:
+    """:func:`plot_polar` from the :func:`plot_columns` of the polar's ``table`` and ``all_sets``."""
     prepare()
     import matplotlib.pyplot as plt
 
-    sets = list(polar.meta.get("sail_sets") or sorted(s for s in polar.all_sets["sail_set"].dropna().unique() if s))
-    colors = _tws_colors(sorted(float(t) for t in polar.table["tws_kn"].unique()))
+    colors = _tws_colors(sorted({float(t) for t in table["tws_kn"]}))
     fig = plt.figure(figsize=(14, 9))
     w, h = 14.0, 9.0
     height = 0.82  # of the figure; a polar axes keeps a square box, and the 0-180 deg half-disc
@@ -195,7 +234,7 @@ def plot_polar(polar, path) -> Path:
     ax.set_theta_direction(-1)
     ax.set_thetamin(0)
     ax.set_thetamax(180)
-    _draw_polar(ax, polar, sets, colors)
+    _draw_polar(ax, table, sets, colors)
     lax = fig.add_axes((0.41, 0.25, 0.09, 0.5))  # beside the half-disc, which ends at 0.01 + side / 2
     lax.axis("off")
     h, lab = ax.get_legend_handles_labels()
@@ -203,8 +242,8 @@ def plot_polar(polar, path) -> Path:
              for k, s in enumerate(sets)]
     lax.legend(h + marks, lab + [m.get_label() for m in marks], loc="center left", fontsize=8,
                title="TWS / points", title_fontsize=8, frameon=False)
-    _draw_sail_chart(fig.add_axes((0.56, 0.16, 0.42, 0.74)), polar, sets)
-    fig.suptitle(f"{polar.boat_name}: boat speed [kn] against true wind angle", fontsize=12)
+    _draw_sail_chart(fig.add_axes((0.56, 0.16, 0.42, 0.74)), table, all_sets, sets)
+    fig.suptitle(f"{boat_name}: boat speed [kn] against true wind angle", fontsize=12)
     try:
         return save_png(fig, path)
     finally:

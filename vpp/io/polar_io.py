@@ -130,8 +130,10 @@ WRITERS = {"csv": (".csv", write_csv), "table": (".txt", write_table), "json": (
            "opencpn": (".opencpn.csv", _nav_writer("opencpn")), "qtvlm": (".pol", _nav_writer("qtvlm"))}
 
 
-def write_polar(polar: Polar, out_dir, formats=("csv", "table", "json", "png"), stem: str | None = None) -> list[Path]:
-    """Write the chosen formats into ``out_dir`` (created if needed); returns the paths written."""
+def write_polar(polar: Polar, out_dir, formats=("csv", "table", "json", "png"), stem: str | None = None,
+                writers: dict | None = None) -> list[Path]:
+    """Write the chosen formats into ``out_dir`` (created if needed); returns the paths written.
+    ``writers`` replaces the writers of some formats (``{"png": plotter.write}``, :mod:`vpp.io.plot_process`)."""
     unknown = [f for f in formats if f not in WRITERS]
     if unknown:
         raise ValueError(f"unknown format {unknown[0]!r}; choose from {', '.join(WRITERS)}")
@@ -140,7 +142,8 @@ def write_polar(polar: Polar, out_dir, formats=("csv", "table", "json", "png"), 
     stem = stem or slug(polar.boat_name)
     paths: list[Path] = []
     for f in formats:
-        got = WRITERS[f][1](polar, out / f"{stem}{WRITERS[f][0]}")
+        write = (writers or {}).get(f, WRITERS[f][1])
+        got = write(polar, out / f"{stem}{WRITERS[f][0]}")
         paths += got if isinstance(got, list) else [got]
     return paths
 
