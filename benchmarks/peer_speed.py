@@ -12,6 +12,11 @@ with ``pip install python-vpp`` when absent), and ``vpp polar configs/yd41.yaml`
 * solve only: the peer's ``VPP.run()`` and ``vpp.solve_polar`` (one process), timed inside each;
 * the ratios and ``os.getloadavg()`` before and after (the figures mean little on a busy machine).
 
+Both programs start from compiled bytecode: pip compiled the peer's package when it installed it, and
+vpp's sources are compiled here first (``compileall``), as an installed package's would be. An editable
+install run with ``PYTHONDONTWRITEBYTECODE`` set never writes them, and would compile vpp's sources
+at every start (0.04-0.07 s of a run on this machine).
+
 Skips with a message (exit 0) when the peer cannot be installed.
 
 Run:  .venv/bin/python benchmarks/peer_speed.py [--repeat N] [--peer-venv DIR] [--cache DIR]
@@ -137,6 +142,7 @@ def main():
     peer = ensure_peer(a.peer_venv)
     if peer is None:
         return
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(ROOT / "vpp")], check=True)  # see above
     env = os.environ | {"MPLBACKEND": "Agg", "VPP_CACHE_DIR": str(a.cache)}
     sx, compiled = env | {"VPP_COMPILE": "never"}, env | {"VPP_COMPILE": "auto"}
     res = {"load_before": _load(), "cpus": os.cpu_count()}
