@@ -9,7 +9,9 @@ with ``pip install python-vpp`` when absent), and ``vpp polar configs/yd41.yaml`
   ``results.json`` and its two plots; ``vpp polar``: solve, CSV, table, JSON and PNG), ``vpp`` once on
   CasADi's virtual machine (``VPP_COMPILE=never``) and once compiled (libraries cached beforehand; the
   run that compiles them is reported separately as the first run);
-* solve only: the peer's ``VPP.run()`` and ``vpp.solve_polar`` (one process), timed inside each;
+* solve only: the peer's ``VPP.run()`` and ``vpp.solve_polar`` (one process), timed inside each; for
+  compiled vpp twice, a first call that imports vpp.solve and pandas on the clock, and one with those
+  imported before it starts (the peer's script imports its package before its clock starts);
 * the ratios and ``os.getloadavg()`` before and after (the figures mean little on a busy machine).
 
 Both programs start from compiled bytecode: pip compiled the peer's package when it installed it, and
@@ -62,11 +64,15 @@ vpp.SailChart(True)
 print("PEER_SOLVE_SECONDS", json.dumps(solve))
 """
 
-#: vpp's solve alone, in one process, on the same grid
+#: vpp's solve alone, in one process, on the same grid. With a second argument ``imports-first`` the
+#: modules solve_polar imports on first use (vpp.solve, pandas for the tables) are imported before the
+#: clock starts, as the peer's script imports its package before timing VPP.run()
 VPP_SOLVE = """
 import json, sys, time
 import vpp
 boat = vpp.load_boat(sys.argv[1])
+if sys.argv[2:] == ["imports-first"]:
+    import pandas, vpp.solve
 t0 = time.perf_counter()
 p = vpp.solve_polar(boat, tws=list(range(4, 21, 2)), twa=list(range(30, 181, 5)), jobs=1)
 wall = time.perf_counter() - t0
@@ -155,7 +161,7 @@ def main():
         first = run_vpp(env | {"VPP_COMPILE": "always"}, tmp / "first")  # compiles what is not cached yet
         print(f"vpp first run with --compile (compiles what {a.cache} lacks): {first:.2f} s", flush=True)
         rows = {"peer": [], "peer_solve": [], "vpp_sx": [], "vpp_compiled": [], "vpp_sx_solve": [],
-                "vpp_compiled_solve": []}
+                "vpp_compiled_solve": [], "vpp_compiled_solve_imports_first": []}
         for _ in range(a.repeat):
             wall, out = timed([str(peer), "runVPP.py"], env, cwd=tmp, name="peer")
             rows["peer"].append(wall)
@@ -165,6 +171,10 @@ def main():
                 s = _tagged(timed([sys.executable, str(tmp / "solve.py"), str(ROOT / "configs" / "yd41.yaml")],
                                   e)[1], "VPP_SOLVE")
                 rows[f"{name}_solve"].append(s["seconds"])
+                if name == "vpp_compiled":
+                    rows[f"{name}_solve_imports_first"].append(_tagged(timed(
+                        [sys.executable, str(tmp / "solve.py"), str(ROOT / "configs" / "yd41.yaml"), "imports-first"],
+                        e)[1], "VPP_SOLVE")["seconds"])
                 res[f"{name}_points"] = s
             print("  " + ", ".join(f"{k} {v[-1]:.2f} s" for k, v in rows.items()), flush=True)
     med = {k: statistics.median(v) for k, v in rows.items()}
@@ -176,7 +186,9 @@ def main():
           f"({med['peer'] / med['vpp_compiled']:.1f}x)")
     print(f"  solve only:    peer {med['peer_solve']:.2f} s; vpp {med['vpp_sx_solve']:.2f} s SX "
           f"({med['peer_solve'] / med['vpp_sx_solve']:.1f}x), {med['vpp_compiled_solve']:.2f} s compiled "
-          f"({med['peer_solve'] / med['vpp_compiled_solve']:.1f}x)")
+          f"({med['peer_solve'] / med['vpp_compiled_solve']:.1f}x); compiled with vpp.solve and pandas imported "
+          f"before the clock starts, as the peer's package is, {med['vpp_compiled_solve_imports_first']:.2f} s "
+          f"({med['peer_solve'] / med['vpp_compiled_solve_imports_first']:.1f}x)")
     print(f"  whole process, CPU seconds (workers included): peer {cpu['peer']:.2f}; vpp {cpu['vpp_sx']:.2f} SX "
           f"({cpu['peer'] / cpu['vpp_sx']:.1f}x), {cpu['vpp_compiled']:.2f} compiled "
           f"({cpu['peer'] / cpu['vpp_compiled']:.1f}x)")

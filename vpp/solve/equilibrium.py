@@ -366,12 +366,12 @@ def solve_point(eq: Equilibrium, tws: float, weights: tuple[float, float], lbx, 
     failure is returned instead (the caller has another start to try)."""
     args = {"x0": np.asarray(x0) / SCALE, "p": eq.parameters(tws, weights, sea), "lbx": lbx / SCALE, "ubx": ubx / SCALE,
             "lbg": 0.0, "ubg": 0.0}
-    solver = eq.solver_cold
-    if warm is not None and warm.lam_x is not None:
+    warm_start = warm is not None and warm.lam_x is not None
+    if warm_start:
         args |= {"x0": np.clip(warm.x, lbx, ubx) / SCALE, "lam_x0": warm.lam_x, "lam_g0": warm.lam_g}
-        solver = eq.solver_warm
     if eq.ipm is not None and (s := _ipm_solve(eq.ipm, args, lbx, ubx, eq.max_iter, ipopt_fallback)) is not None:
         return s
+    solver = eq.solver_warm if warm_start else eq.solver_cold  # IPOPT built here, on first need
     with captured_casadi_warnings() as chatter:  # NaN warnings: once in the status, not hundreds of lines
         r = solver(**args)
     st = solver.stats()

@@ -12,7 +12,8 @@
  * corrections (max 4, kappa_soc 0.99), the filter reset heuristic and obj_max_inc, the kappa_sigma
  * safeguard of the bound multipliers, and the scaled optimality error with IPOPT's tolerances (tol 1e-8,
  * acceptable 1e-6 over 15 iterations). Left out: the restoration phase (where IPOPT would enter it this
- * solver gives up, status VPP_IPM_FAILED, and the caller runs IPOPT from the same start), the watchdog,
+ * solver gives up, status VPP_IPM_FAILED: the caller then runs IPOPT from the same start, or tries the
+ * point's next start where it has one, vpp.solve.row.solve_with_retries), the watchdog,
  * the regularisation of a singular constraint Jacobian (gives up likewise), IPOPT's gradient-based NLP
  * scaling (inactive on this NLP, which is scaled to order one) and the damping of one-sided bounds (every
  * variable of the equilibrium has two). Measured on the YD-41's 411 solves of its default polar: the same
