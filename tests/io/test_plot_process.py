@@ -83,3 +83,15 @@ def test_drawing_from_plot_columns_needs_no_pandas(polar, tmp_path):
                        env={**os.environ, "MPLBACKEND": "Agg"})
     assert r.returncode == 0, r.stderr[-2000:]
     assert (tmp_path / "np.png").read_bytes() == plot_polar(polar, tmp_path / "pd.png").read_bytes()
+
+
+def test_ctrl_c_is_left_to_the_command(polar, tmp_path):
+    """SIGINT reaches the whole process group; the plotting process ignores it (the command stops it), so
+    it neither dies with a traceback nor leaves the command without its PNG."""
+    import signal
+
+    with plotter() as p:
+        p.write(polar, tmp_path / "a.png")  # serving: its signal handling is set up
+        os.kill(p.pid, signal.SIGINT)
+        assert p.write(polar, tmp_path / "b.png").exists()
+        assert p.pid is not None and p._proc.is_alive()  # still the plotting process, not a fallback

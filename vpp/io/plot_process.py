@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import contextlib
 import multiprocessing as mp
+import signal
 from pathlib import Path
 
 #: seconds to wait for the plotting process to exit once told to stop, before it is killed
@@ -27,6 +28,7 @@ def _serve(conn, parent_end) -> None:
     argument tuple received,
     until ``None`` or the pipe closes; reply ``("ok", path)`` or ``("error", exception)`` to each."""
     parent_end.close()  # recv() then sees EOF once the parent's end closes, or the parent dies
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the command's to handle: it stops this process
     from vpp.io.plot import plot_polar_columns, prepare
     from vpp.util.procs import die_with_parent
 
