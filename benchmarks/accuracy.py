@@ -703,7 +703,7 @@ def main(argv=None):
           "the certificate's polar), solved in calm water at its whole grid, TWS 4, 6, 8, 10, 12, 14, 16, 20 and 24 kn × "
           "its eight TWA plus the optimum beat and run. The headline figures, the classes and the worst boats are "
           "over TWS 6–16 kn (the development targets); the tables by TWS and the VMG table cover 4–24 kn. Command: `.venv/bin/python benchmarks/orc_accuracy.py --sample 400 --jobs 2` "
-          "(whole set: `--full --jobs 2`, 14.8 min on 2 cores from the 400 run's libraries, compiling the other 24 structures on the way, 13.2 min with all 53 cached (2026-12-16; whole-set median 2.99 %, p90 6.58 %, bias −2.15 %), resumable); per-boat and per-point results "
+          "(whole set: `--full --jobs 2`, 14.6 min on 2 cores from the 400 run's libraries, compiling the other 24 structures on the way, 12.1 min with all 53 cached (2026-12-16; whole-set median 2.99 %, p90 6.58 %, bias −2.15 %), resumable); per-boat and per-point results "
           "in `benchmarks/accuracy/orc_summary.csv` and `orc_points.csv`.\n")
         if len(summ) < info["n_set"]:
             w(f"**Incomplete: {len(summ)} of the {info['n_set']} boats of this set are solved** (the session's run "
