@@ -65,6 +65,16 @@ def test_the_plotting_process_stops_with_its_context(polar):
         assert none is None
 
 
+def test_without_fork_there_is_no_plotting_process(monkeypatch):
+    """Where processes cannot be forked, plotter() gives None, so that vpp polar imports matplotlib while
+    its workers solve and draws the PNG itself, as it did before the plotting process."""
+    import multiprocessing as mp
+
+    monkeypatch.setattr(mp, "get_all_start_methods", lambda: ["spawn"])
+    with plotter() as p:
+        assert p is None
+
+
 def test_drawing_from_plot_columns_needs_no_pandas(polar, tmp_path):
     """The plotting process never imports pandas: the columns arrive as numpy arrays and are drawn by
     plot_polar_columns in a process where pandas is not importable at all."""

@@ -7,9 +7,10 @@ matplotlib at once, on the other core, while the command solves and imports pand
 the columns the plot reads as numpy arrays (:func:`vpp.io.plot.plot_columns`: no pandas needed
 there), draws them and writes the PNG atomically, as :func:`vpp.io.plot.plot_polar` would.
 
-The PNG is the same file either way (tested). Without ``fork`` (Windows), or if the plotting process
-has died, the PNG is drawn in the calling process; an error in drawing or writing (an ``OSError``
-for the output folder, say) is raised in the caller as if it had happened there.
+The PNG is the same file either way (tested). Without ``fork`` (Windows) :func:`plotter` gives None,
+and the command draws the PNG itself, importing matplotlib while its workers solve as before. A
+plotting process that has died is replaced by drawing in the calling process. An error in drawing or
+writing (an ``OSError`` for the output folder, say) is raised in the caller as if it had happened there.
 """
 
 from __future__ import annotations
@@ -56,13 +57,11 @@ class Plotter:
     :func:`vpp.io.polar_io.write_polar`'s ``writers``."""
 
     def __init__(self):
-        self._conn = self._proc = None
-        if "fork" in mp.get_all_start_methods():
-            ctx = mp.get_context("fork")
-            self._conn, child = ctx.Pipe()
-            self._proc = ctx.Process(target=_serve, args=(child, self._conn), daemon=True, name="vpp-plot")
-            self._proc.start()
-            child.close()
+        ctx = mp.get_context("fork")  # ValueError where there is no fork: plotter() checks first
+        self._conn, child = ctx.Pipe()
+        self._proc = ctx.Process(target=_serve, args=(child, self._conn), daemon=True, name="vpp-plot")
+        self._proc.start()
+        child.close()
 
     def write(self, polar, path) -> Path:
         """Draw ``polar`` into the PNG ``path`` in the plotting process (in this one if it has gone)."""
@@ -102,8 +101,9 @@ class Plotter:
 
 @contextlib.contextmanager
 def plotter(enabled: bool = True):
-    """A :class:`Plotter` started now, stopped on exit; None when not ``enabled``."""
-    if not enabled:
+    """A :class:`Plotter` started now, stopped on exit; None when not ``enabled`` or where processes cannot
+    be forked (the caller then draws in its own process)."""
+    if not enabled or "fork" not in mp.get_all_start_methods():
         yield None
         return
     p = Plotter()
