@@ -31,14 +31,17 @@ def import_orc(cert_file, sailnumber, boat_name, all_records, type_regex, out_pa
     """
     from pathlib import Path
 
-    from vpp.io.orc_import import read_certificates
+    from vpp.io.orc_import import CERTIFICATE_LAYOUTS, read_certificate_file
 
     out = Path(out_path)
     many = all_records or type_regex is not None or out_path.endswith(("/", "\\")) or out.is_dir()
-    records = read_certificates(cert_file)
+    records, layout = read_certificate_file(cert_file)
+    found = f"{cert_file}: {len(records)} certificate(s), {CERTIFICATE_LAYOUTS[layout]}"
     if many:
-        return _import_many(records, cert_file, out, sailnumber, type_regex, all_records, quiet)
-    _import_one(records, cert_file, out_path, sailnumber, boat_name)
+        _import_many(records, cert_file, out, sailnumber, type_regex, all_records, quiet)
+    else:
+        _import_one(records, cert_file, out_path, sailnumber, boat_name)
+    click.echo(f"read {found}")  # after the work: an error stays the command's one line
 
 
 def _import_one(records, cert_file, out_path, sailnumber, boat_name):

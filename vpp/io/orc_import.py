@@ -621,19 +621,53 @@ def write_boat_yaml(boat_dict: dict, estimates, path, header: str = "") -> Path:
     return atomic_write_text(path, boat_yaml_text(boat_dict, estimates, header))
 
 
-def read_certificates(path) -> list[dict]:
-    """Read a certificate file: one record (JSON object) or an array of records."""
+#: The certificate-file layouts :func:`read_certificate_file` recognises: name -> what it looks like.
+CERTIFICATE_LAYOUTS = {
+    "orc-data array": "a JSON array of certificate records (the public ORC data set, jieter/orc-data)",
+    "single record": "one certificate record (a JSON object with a 'boat' or 'vpp' field)",
+    "wrapper": "a JSON object {source, certificates} whose certificates are an object or array of records",
+}
+
+
+def _layout(data) -> tuple[str, list]:
+    """(layout name, records) of parsed JSON ``data``; InputError for anything else."""
+    if isinstance(data, list):
+        return "orc-data array", data
+    if isinstance(data, dict) and "certificates" in data:
+        certs = data["certificates"]
+        if isinstance(certs, dict):
+            return "wrapper", list(certs.values())
+        if isinstance(certs, list):
+            return "wrapper", certs
+        raise InputError(f"'certificates' is {type(certs).__name__}; expected an object or array of records")
+    if isinstance(data, dict) and ("boat" in data or "vpp" in data):
+        return "single record", [data]
+    kind = f"an object with keys {', '.join(list(data)[:6])}" if isinstance(data, dict) else type(data).__name__
+    raise InputError(f"not a certificate file: found {kind}; expected "
+                     + "; or ".join(CERTIFICATE_LAYOUTS.values()))
+
+
+def read_certificate_file(path) -> tuple[list[dict], str]:
+    """Read a certificate file in any of :data:`CERTIFICATE_LAYOUTS`; return (records, layout name)."""
     p = Path(path)
     _, text = read_input_file(p, "certificate file")
     try:
         data = json.loads(text)
     except json.JSONDecodeError as e:
         raise InputError(f"JSON syntax error at line {e.lineno}, column {e.colno}: {e.msg}", source=str(p)) from None
-    records = data if isinstance(data, list) else [data]
+    try:
+        layout, records = _layout(data)
+    except InputError as e:
+        raise InputError(str(e), source=str(p)) from None
     for i, r in enumerate(records):
         if not isinstance(r, dict):
             raise InputError(f"record {i} is {type(r).__name__}, not a certificate object", source=str(p))
-    return records
+    return records, layout
+
+
+def read_certificates(path) -> list[dict]:
+    """The records of a certificate file (:func:`read_certificate_file` without the layout name)."""
+    return read_certificate_file(path)[0]
 
 
 def select_record(records: list[dict], sailnumber: str | None, source: str = "<certificates>",
