@@ -75,11 +75,20 @@ def test_expedition_lines_put_beat_second_smallest_and_run_second_largest():
         assert lines[t]["pairs"][0] == (0.0, 0.0) and lines[t]["pairs"][-1][0] == 180.0
 
 
-def test_expedition_line_without_angle_beyond_run_is_flagged():
+def test_expedition_line_without_solved_angle_beyond_run_closes_at_180_with_the_run_vmg():
+    """No grid angle beyond the run: the line still ends at 180, holding the run's VMG (an upper bound),
+    so Expedition's 2nd-largest TWA is the run, and a comment names the cells that were not solved."""
     df = synthetic_polar(twa=(52.0, 90.0, 120.0))
-    text = export.write_expedition(PolarGrid.from_dataframe(df), 2, "")
-    assert "no solved angle beyond the run" in text
-    assert "TWS 6: 1 grid angle" not in text  # 52 > beat angle: nothing dropped
+    grid = PolarGrid.from_dataframe(df)
+    text = export.write_expedition(grid, 2, "")
+    lines = expedition_targets(text)
+    for j, t in enumerate(grid.tws_kn):
+        last = lines[t]["pairs"][-1]
+        assert last[0] == 180.0
+        assert last[1] == pytest.approx(grid.run_vmg_kn[j], abs=0.005)
+        assert lines[t]["run"][0] == pytest.approx(grid.run_angle_deg[j], abs=0.05)
+    assert "! TWS 6: interpolated 45 50 52 55" not in text and "! TWS 6: interpolated 45 50 55 " in text
+    assert "; held 180\n" in text  # 52, 90, 120 are solved, so not listed
 
 
 def test_opencpn_reads_back_through_polar_cpp_with_the_same_values(tmp_path):
@@ -98,12 +107,14 @@ def test_opencpn_reads_back_through_polar_cpp_with_the_same_values(tmp_path):
         assert p.orig[j][0] == 0.0 and p.twa[0] == 0.0
     beat_speed, run_speed = export.beat_run_speeds(grid)
     for j, t in enumerate(grid.tws_kn):
-        # the router's lookup at the (whole-degree) beat and run rows gives the solved speeds,
-        # unless a grid point shares the row (10 kn: beat 40.0 deg is a grid angle)
-        for ang, v in ((grid.beat_angle_deg[j], beat_speed[j]), (grid.run_angle_deg[j], run_speed[j])):
+        # the router's lookup at the (whole-degree) beat and run rows never makes more VMG than the
+        # solved optimum (the written speed is capped at VMG / |cos TWA|, then rounded to 0.01 kn), unless
+        # a solved grid point shares the row (10 kn: 40 deg; this made-up polar beats itself there)
+        for ang, vmg in ((grid.beat_angle_deg[j], grid.beat_vmg_kn[j]), (grid.run_angle_deg[j], grid.run_vmg_kn[j])):
             a = float(np.round(ang))
+            assert a in p.twa
             if a not in grid.twa_deg:
-                assert p.speed(a, t) == pytest.approx(v, abs=0.005)
+                assert p.speed(a, t) * abs(np.cos(np.radians(a))) <= vmg + 0.005
         # 30 deg is below every beat angle: no "angle too low", a pinching speed below the beat's
         assert 0 < p.speed(30.0, t) < beat_speed[j]
     # every blank cell (sparse beat/run rows, the failed point) is filled by the reader
@@ -118,17 +129,37 @@ def test_qtvlm_pol_is_tab_separated_without_blank_cells(tmp_path):
     grid = PolarGrid.from_dataframe(df)
     text = export.write_qtvlm(grid, 2, "")
     tws, twa, speed = vlm_grid(text, "\t")
-    assert tws == list(grid.tws_kn) and twa[0] == 0.0 and twa[1:] == list(grid.twa_deg)
-    np.testing.assert_allclose(np.array(speed[1:]), np.round(grid.speed_kn, 2), atol=1e-12)
+    assert tws == list(grid.tws_kn) and twa[0] == 0.0 and set(grid.twa_deg) <= set(twa)
+    assert set(range(30, 181, 5)) <= set(twa) and all(a == int(a) for a in twa)  # whole degrees
+    rows = [twa.index(a) for a in grid.twa_deg]
+    np.testing.assert_allclose(np.array(speed)[rows], np.round(grid.speed_kn, 2), atol=1e-12)
+    assert np.all(np.array(speed)[1:] > 0)
     assert ";" not in text and ",," not in text
 
 
-def test_failed_point_omitted_in_expedition_blank_in_grids_refused_in_qtvlm(tmp_path):
+def test_failed_point_is_interpolated_in_navigation_exports_and_blank_in_csv_grid(tmp_path):
+    """A navigation export never has a blank a router fills its own way: the failed cell carries the value
+    interpolated along its TWS's solved curve, between its TWA neighbours' speeds; csv-grid keeps the blank."""
     df = synthetic_polar(fail=[(10.0, 90.0)])
-    for fmt in ("expedition", "csv-grid", "opencpn"):
+    grid = PolarGrid.from_dataframe(df)
+    j, i = grid.tws_index(10.0), list(grid.twa_deg).index(90.0)
+    lo, hi = sorted(grid.speed_kn[[i - 1, i + 1], j])  # TWA 75 and 110 at 10 kn
+    for fmt in ("expedition", "opencpn", "qtvlm"):
         back = read_exported_polar(export_polar(df, fmt, tmp_path / fmt), fmt)
-        assert np.isnan(back.speed_kn[list(back.twa_deg).index(90.0), back.tws_index(10.0)])
-    with pytest.raises(PolarFormatError, match="TWS 10/TWA 90"):
+        got = back.speed_kn[list(back.twa_deg).index(90.0), back.tws_index(10.0)]
+        assert lo <= got <= hi, fmt
+        if fmt != "expedition":
+            assert np.all(np.isfinite(back.speed_kn)), fmt
+    back = read_exported_polar(export_polar(df, "csv-grid", tmp_path / "g.csv"), "csv-grid")
+    assert np.isnan(back.speed_kn[list(back.twa_deg).index(90.0), back.tws_index(10.0)])
+
+
+def test_qtvlm_refuses_a_tws_with_no_solved_point(tmp_path):
+    df = synthetic_polar()
+    dead = df["tws_kn"] == 10.0
+    df.loc[dead, "status"] = "max_iter"
+    df.loc[dead, ["boat_speed_kn", "vmg_kn"]] = np.nan
+    with pytest.raises(PolarFormatError, match="TWS 10/TWA 30"):
         export_polar(df, "qtvlm", tmp_path / "o.pol")
     assert not (tmp_path / "o.pol").exists()
 

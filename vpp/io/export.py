@@ -75,6 +75,7 @@ import numpy as np
 import pandas as pd
 
 from vpp.io.atomic import atomic_write_text
+from vpp.io.complete_table import SOURCES, CompleteGrid, column_speeds, complete_grid, table_angles
 from vpp.io.polar_table import PolarFormatError, PolarGrid, validate_polar_frame
 
 Reader = Callable[[str], PolarGrid]
@@ -135,9 +136,10 @@ def target_line(pairs: list[tuple[float, float]], beat: tuple[float, float] | No
     return line, dropped, bool(closing) or not run
 
 
-def _expedition_text(head: str, rows: list[tuple[float, list, int, bool]], decimals: int) -> str:
+def _expedition_text(head: str, rows: list[tuple[float, list, int, bool]], decimals: int,
+                     notes: list[str] | None = None) -> str:
     out = [head]
-    notes = []
+    notes = list(notes or [])
     for tws, line, dropped, closed in rows:
         out.append("\t".join([_axis_num(tws)] + [c for a, v in line for c in (_axis_num(a), _num(v, decimals))]))
         if dropped:
@@ -148,20 +150,35 @@ def _expedition_text(head: str, rows: list[tuple[float, list, int, bool]], decim
     return "\n".join(out[:1] + [f"! {n}" for n in notes] + out[1:]) + "\n"
 
 
+def _line_notes(tws: float, angles, sources) -> list[str]:
+    """``TWS t: interpolated a b c; held d e`` for the cells of a line that were not solved."""
+    parts = []
+    for kind in SOURCES[1:]:
+        got = [f"{a:g}" for a, s in zip(angles, sources) if s == kind]
+        if got:
+            parts.append(f"{kind} {' '.join(got)}")
+    return [f"TWS {tws:g}: {'; '.join(parts)}"] if parts else []
+
+
 def write_expedition(grid: PolarGrid, decimals: int = 2, title: str = "") -> str:
-    """Expedition polar text with the beat and run targets in place (see module notes)."""
+    """Expedition polar text from the complete table, beat and run targets in place (module notes)."""
     from vpp import __version__
 
     head = f"!Expedition polar - {title + ', ' if title else ''}written by vpp {__version__} " \
            "(TWS kn; TWA deg, BSP kn pairs; 2nd-smallest TWA = beat, 2nd-largest = run)"
     bs, rs = beat_run_speeds(grid)
-    rows = []
+    angles = table_angles(grid, optima=False)
+    rows, notes = [], []
     for j, tws in enumerate(grid.tws_kn):
         beat = (_angle(grid.beat_angle_deg[j]), bs[j]) if np.isfinite(bs[j]) else None
         run = (_angle(grid.run_angle_deg[j]), rs[j]) if np.isfinite(rs[j]) else None
-        line, dropped, closed = target_line(list(zip(grid.twa_deg, grid.speed_kn[:, j])), beat, run)
-        rows.append((tws, line, dropped, closed))
-    return _expedition_text(head, rows, decimals)
+        speed, source = column_speeds(grid, j, angles)
+        line, _, closed = target_line(list(zip(angles, speed)), beat, run)
+        used = {a for a, _ in line}
+        notes += _line_notes(tws, [a for a in angles if a in used], [s for a, s in zip(angles, source) if a in used])
+        rows.append((tws, line, 0, closed))
+    notes = ["cells not solved, by source (vpp.io.complete_table): " + ", ".join(SOURCES[1:])] + notes if notes else []
+    return _expedition_text(head, rows, decimals, notes)
 
 
 def read_expedition(text: str) -> PolarGrid:
@@ -209,8 +226,8 @@ def _refuse_missing(grid: PolarGrid, fmt: str) -> None:
     if not np.all(np.isfinite(grid.speed_kn)):
         i, j = np.nonzero(~np.isfinite(grid.speed_kn))
         cells = ", ".join(f"TWS {grid.tws_kn[b]:g}/TWA {grid.twa_deg[a]:g}" for a, b in zip(i, j))
-        raise PolarFormatError(f"the {fmt} format reads a blank cell as 0 kn, so it cannot hold "
-                               f"missing points; unsolved: {cells}")
+        raise PolarFormatError(f"the {fmt} format reads a blank cell as 0 kn, and a TWS with no solved "
+                               f"point leaves its column blank; unsolved: {cells}")
 
 
 def _grid_text(tws, rows: dict[float, dict[int, float]], decimals: int, sep: str, corner: str,
@@ -265,19 +282,22 @@ def _read_grid(text: str, name: str) -> PolarGrid:
     return PolarGrid.from_grid(tws, twa, np.array(rows, dtype=float))
 
 
+def _complete_rows(grid: PolarGrid) -> tuple[dict[float, dict[int, float]], CompleteGrid]:
+    """Rows {TWA: {TWS index: speed}} of the complete table at whole degrees, opened by a 0 deg row of 0."""
+    table = complete_grid(grid, angle_decimals=0)
+    rows = _grid_rows(table.grid)
+    rows[0.0] = dict.fromkeys(range(grid.tws_kn.size), 0.0)
+    return rows, table
+
+
 def write_opencpn(grid: PolarGrid, decimals: int = 2, title: str = "") -> str:
-    """OpenCPN weather_routing_pi grid with 0 deg, beat and run rows and blank cells (module notes)."""
-    rows = _grid_rows(grid)
-    rows.setdefault(0.0, {})
-    for j in range(grid.tws_kn.size):
-        rows[0.0].setdefault(j, 0.0)
-    bs, rs = beat_run_speeds(grid)
-    for ang, spd in ((grid.beat_angle_deg, bs), (grid.run_angle_deg, rs)):
-        for j in np.flatnonzero(np.isfinite(spd)):
-            row = rows.setdefault(float(np.round(ang[j])), {})  # whole degrees: see module notes
-            if not np.isfinite(row.get(j, np.nan)):  # a grid point at that angle keeps its value
-                row[j] = float(spd[j])
-    return _grid_text(grid.tws_kn, rows, decimals, ";", "TWA\\TWS")
+    """OpenCPN weather_routing_pi grid: the complete table at whole degrees, opened by a 0 deg row of
+    ``0.0`` and a description line that says where the cells came from (module notes)."""
+    from vpp import __version__
+
+    rows, table = _complete_rows(grid)
+    desc = f"vpp {__version__} polar{' of ' + title if title else ''}: {table.summary()}"
+    return desc.replace(";", ",") + "\n" + _grid_text(grid.tws_kn, rows, decimals, ";", "TWA\\TWS")
 
 
 def read_opencpn(text: str) -> PolarGrid:
@@ -289,10 +309,9 @@ def read_opencpn(text: str) -> PolarGrid:
 
 
 def write_qtvlm(grid: PolarGrid, decimals: int = 2, title: str = "") -> str:
-    """qtVlm ``.pol``: TAB-separated grid opened by a 0 deg row of zeros, no blank cells."""
-    _refuse_missing(grid, "qtvlm")
-    rows = _grid_rows(grid)
-    rows.setdefault(0.0, dict.fromkeys(range(grid.tws_kn.size), 0.0))
+    """qtVlm ``.pol``: the complete table at whole degrees, TAB-separated, opened by a 0 deg row of zeros."""
+    rows, table = _complete_rows(grid)
+    _refuse_missing(table.grid, "qtvlm")
     return _grid_text(grid.tws_kn, rows, decimals, "\t", "TWA\\TWS", zero="0")
 
 

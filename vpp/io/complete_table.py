@@ -1,0 +1,146 @@
+r"""The complete table a navigation export holds: every cell filled, and where each value came from.
+
+A router reads a polar file by its own rules: qtVlm interpolates linearly between rows and reads a
+blank as 0 kn; OpenCPN's weather_routing_pi fills a blank cell across TWS first; Expedition takes the
+2nd-smallest and 2nd-largest TWA of a line as the targets. Each turns a sparse table (the solved grid
+only, or blanks where a point failed) into beat and run VMG several per cent off the solved ones. So
+the navigation exports are written from a *complete* table (:func:`complete_grid`):
+
+rows
+    5 deg steps from :data:`FIRST_TWA` to 180 deg, every solved grid angle, and the beat and run
+    angle of every TWS (rounded to ``angle_decimals``: whole degrees for the grid readers, whose
+    row lookup expects them; see :mod:`vpp.io.export`).
+cells, per TWS (one column), from the solved points of that TWS: the grid points that converged,
+    the optimum beat and the optimum run (their angles and speeds, speed = VMG / abs(cos TWA)):
+
+    ``solved``
+        the solved grid value at that angle (or the beat/run speed at its exact angle).
+    ``interpolated``
+        between two solved angles: the monotone cubic (PCHIP, :func:`vpp.util.pchip.pchip`) of
+        boat speed through the solved points, capped so that no angle makes more VMG than the
+        solved optimum (``V |cos TWA| <= VMG_beat`` below 90 deg, ``<= VMG_run`` above): the
+        beat and run are the maxima of VMG over all angles, so a value above the cap is an
+        artefact of the interpolant, not of the boat.
+    ``pinching``
+        below the smallest solved angle: VMG falls linearly from that point's VMG to 0 at 0 deg
+        (head to wind), i.e. ``V = VMG_0 (TWA / TWA_0) / cos TWA``. Every such angle makes less
+        VMG than the optimum beat, so a router never beats there.
+    ``held``
+        beyond the largest solved angle: that point's VMG held out to 180 deg, i.e.
+        ``V = V_L |cos TWA_L| / |cos TWA|`` (its speed held where TWA_L < 90 deg). Past the
+        optimum run VMG can only fall, so this is an upper bound on the VMG a router sees there,
+        and it equals the solved run VMG where the run is the last solved point; solving TWA 180
+        replaces it by solved values.
+
+A TWS with no solved point at all keeps its column blank (NaN): nothing is invented for it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from vpp.io.polar_table import PolarGrid
+from vpp.util.pchip import pchip
+
+#: smallest TWA of the 5 deg rows [deg]
+FIRST_TWA = 30.0
+#: spacing of the rows [deg]
+TWA_STEP = 5.0
+#: where each cell of a complete table came from (codes of :attr:`CompleteGrid.source`)
+SOURCES = ("solved", "interpolated", "pinching", "held")
+
+
+@dataclass(frozen=True)
+class CompleteGrid:
+    """A complete table: ``grid`` (every cell filled where its TWS has a solved point) and
+    ``source`` [TWA x TWS], one of :data:`SOURCES` per cell ("" where the TWS has no solved point)."""
+
+    grid: PolarGrid
+    source: np.ndarray
+
+    def counts(self) -> dict[str, int]:
+        """Number of cells of each source."""
+        return {s: int(np.sum(self.source == s)) for s in SOURCES}
+
+    def summary(self) -> str:
+        """One line: how many cells are solved, interpolated, pinching, held."""
+        c = self.counts()
+        return (f"{c['solved']} of {self.source.size} cells solved, {c['interpolated']} interpolated along the "
+                f"solved curve, {c['pinching']} below the smallest solved angle (VMG falling to 0 at 0 deg), "
+                f"{c['held']} beyond the largest (its VMG held to 180 deg)")
+
+
+def _nodes(grid: PolarGrid, j: int) -> tuple[np.ndarray, np.ndarray]:
+    """The solved (TWA [deg], speed [kn]) points of TWS column ``j``, sorted, one per angle."""
+    pts = {float(a): float(v) for a, v in zip(grid.twa_deg, grid.speed_kn[:, j]) if np.isfinite(v)}
+    for ang, vmg in ((grid.beat_angle_deg[j], grid.beat_vmg_kn[j]), (grid.run_angle_deg[j], grid.run_vmg_kn[j])):
+        if np.isfinite(ang) and np.isfinite(vmg):
+            pts.setdefault(float(ang), float(vmg / abs(np.cos(np.radians(ang)))))
+    a = np.array(sorted(pts))
+    return a, np.array([pts[x] for x in a])
+
+
+def column_speeds(grid: PolarGrid, j: int, twa_deg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Speeds [kn] and sources at ``twa_deg`` along the solved curve of TWS column ``j`` (module notes)."""
+    x = np.asarray(twa_deg, dtype=float)
+    a, v = _nodes(grid, j)
+    speed, source = np.full(x.shape, np.nan), np.full(x.shape, "", dtype=object)
+    if a.size == 0:
+        return speed, source
+    cos = np.cos(np.radians(x))
+    inside = (x >= a[0]) & (x <= a[-1])
+    if a.size > 1:
+        speed[inside] = pchip(a, v, x[inside])
+    else:
+        speed[inside] = v[0]
+    with np.errstate(divide="ignore"):
+        for vmg, side in ((grid.beat_vmg_kn[j], cos > 0), (grid.run_vmg_kn[j], cos < 0)):
+            if np.isfinite(vmg):
+                cap = side & inside
+                speed[cap] = np.minimum(speed[cap], vmg / np.abs(cos[cap]))
+    source[inside] = "interpolated"
+    source[np.isin(x, a)] = "solved"
+    speed[np.isin(x, a)] = v[np.searchsorted(a, x[np.isin(x, a)])]
+    low, high = x < a[0], x > a[-1]
+    vmg0 = v[0] * np.cos(np.radians(a[0]))
+    speed[low] = (vmg0 * x[low] / a[0] / cos[low]) if a[0] < 90 else v[0] * x[low] / a[0]
+    source[low] = "pinching"
+    vmg_l = v[-1] * abs(np.cos(np.radians(a[-1])))
+    speed[high] = vmg_l / np.abs(cos[high]) if a[-1] > 90 else v[-1]
+    source[high] = "held"
+    return speed, source
+
+
+def table_angles(grid: PolarGrid, angle_decimals: int = 0, optima: bool = True) -> np.ndarray:
+    """The rows of the complete table [deg]: 5 deg steps from :data:`FIRST_TWA` to 180, the solved grid
+    angles, and (``optima``) the beat and run angles rounded to ``angle_decimals``."""
+    steps = np.arange(FIRST_TWA, 180.0 + 1e-9, TWA_STEP)
+    optima = np.concatenate([grid.beat_angle_deg, grid.run_angle_deg]) if optima else np.array([])
+    optima = np.round(optima[np.isfinite(optima)], angle_decimals)
+    rows = np.unique(np.concatenate([steps, grid.twa_deg, optima]))
+    return rows[(rows > 0) & (rows <= 180)]
+
+
+def complete_grid(grid: PolarGrid, angle_decimals: int = 0) -> CompleteGrid:
+    """The complete table of ``grid`` (module notes): rows :func:`table_angles`, each cell from the
+    solved curve of its TWS; the beat and run per TWS are kept as solved."""
+    twa = table_angles(grid, angle_decimals)
+    speed = np.full((twa.size, grid.tws_kn.size), np.nan)
+    source = np.full(speed.shape, "", dtype=object)
+    for j in range(grid.tws_kn.size):
+        speed[:, j], source[:, j] = column_speeds(grid, j, twa)
+    full = PolarGrid(grid.tws_kn, twa, speed, grid.beat_angle_deg, grid.beat_vmg_kn, grid.run_angle_deg,
+                     grid.run_vmg_kn)
+    return CompleteGrid(full, source)
+
+
+def sources_csv_text(table: CompleteGrid) -> str:
+    """The source of every cell as a CSV grid (TWA rows x TWS columns, first cell ``twa/tws``)."""
+    head = "# where each cell of the exported polar came from: " + ", ".join(SOURCES) + \
+           " (vpp.io.complete_table)\n"
+    out = ["twa/tws," + ",".join(f"{t:g}" for t in table.grid.tws_kn)]
+    for i, a in enumerate(table.grid.twa_deg):
+        out.append(f"{a:g}," + ",".join(table.source[i]))
+    return head + "\n".join(out) + "\n"
