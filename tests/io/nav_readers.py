@@ -1,10 +1,18 @@
-"""Readers of navigation polar files written from the readers' own specifications, not from our writer.
+"""Readers of navigation polar files written from the readers' own sources, not from our writer.
 
 ``opencpn_polar``: OpenCPN weather_routing_pi, ``src/Polar.cpp`` (``Polar::Open``, ``strtok_polar``,
-``InterpolateSpeeds``, ``UpdateDegreeStepLookup``, ``ClosestVWi``, ``Polar::Speed``), followed rule by
-rule. ``expedition_targets``: the Expedition convention that the 2nd-smallest TWA of a line is the
-beat target and the 2nd-largest the run target. ``vlm_grid``: the VLM/qtVlm polar rules (first cell
-``TWA\\TWS``, ``;`` for .csv or TAB for .pol, blank cells are 0.0, LF line ends).
+``InterpolateSpeeds``, ``UpdateDegreeStepLookup``, ``ClosestVWi``, ``Polar::Speed``,
+``Polar::CalculateVMG``), followed rule by rule, as read at github.com/rgleason/weather_routing_pi
+commit 2bc878a68b073605c2571df02ef2a34fc45b36c2 (GPL-3; ported, not copied).
+``qtvlm_polar``: qtVlm ``src/Polar.cpp`` (``Polar::setPolarName``: the grid read and its implicit TWS 0
+column and TWA 0 row, a blank or missing cell read as 0; ``Polar::myGetSpeed``: bilinear, clamped to
+the table; the best-VMG pre-computation: 1 deg scan over 0-180 then 0.1 deg around the best, per
+0.1 kn of TWS), as read at github.com/nohal/qtVlm commit 0791d4580fdd9645f61b8e5f52b3a8fd846ed1a2
+(the open-source qtVlm tree, GPL-3).
+``expedition_targets``: Expedition's documented rule (one TWS per line; the 2nd-smallest TWA of a line is
+the beat target and the 2nd-largest the run target; lines starting with ``!`` are comments), as quoted
+in weather_routing_pi's ``polar_file_conversion.adoc``. ``vlm_grid``: the VLM/qtVlm polar file rules
+(first cell ``TWA\\TWS``, ``;`` for .csv or TAB for .pol, blank cells are 0.0, LF line ends).
 """
 
 from __future__ import annotations
@@ -99,6 +107,39 @@ class OpenCPNPolar:
         vb2 = _interp_value(tws, self.tws[vw1i], self.tws[vw2i], self.speeds[vw1i][w2i], self.speeds[vw2i][w2i])
         stw = _interp_value(twa, self.twa[w1i], self.twa[w2i], vb1, vb2)
         return math.nan if stw < 0 else stw
+
+    def vmg(self, tws_index: int) -> dict[str, tuple[float, float]]:
+        """``CalculateVMG`` for the starboard tacks of wind speed ``tws_index``: the row of best
+        ``upwind * cos(W) * speed`` within 0-90 (beat) or 90-180 (run), refined by halving steps with
+        ``Polar::Speed``; returns {"beat"/"run": (angle [deg], VMG [kn] = Speed(angle) |cos angle|)}."""
+        tws = self.tws[tws_index]
+        speeds = self.speeds[tws_index]
+        out = {}
+        for key, (lo, hi), upwind in (("beat", (0, 90), 1.0), ("run", (90, 180), -1.0)):
+            max_vb, max_w, max_wi = 0.0, math.nan, 0
+            for wi, w in enumerate(self.twa):
+                if w < lo or w > hi:
+                    continue
+                stw = upwind * math.cos(math.radians(w)) * speeds[wi]
+                if stw > max_vb:
+                    max_vb, max_w, max_wi = stw, w, wi
+            if not math.isnan(max_w):
+                wi1 = max_wi - 1 if max_wi > 0 else max_wi
+                wi2 = max_wi + 1 if max_wi < len(self.twa) - 1 else max_wi
+                d = self.twa[max_wi]
+                step = max(abs(d - self.twa[wi1]), abs(d - self.twa[wi2])) / 4
+                while step > 2e-3:
+                    w1, w2 = max(max_w - step, lo), min(max_w + step, hi)
+                    vb1 = upwind * math.cos(math.radians(w1)) * self.speed(w1, tws)
+                    vb2 = upwind * math.cos(math.radians(w2)) * self.speed(w2, tws)
+                    if vb1 > vb2:
+                        max_w = (w1 + max_w) / 2
+                    if vb1 < vb2:
+                        max_w = (w2 + max_w) / 2
+                    step /= 2
+            v = self.speed(max_w, tws) if not math.isnan(max_w) else math.nan
+            out[key] = (max_w, v * abs(math.cos(math.radians(max_w))))
+        return out
 
     def _closest_vwi(self, vw):
         for i in range(1, len(self.tws) - 1):
@@ -247,3 +288,104 @@ def vlm_grid(text: str, sep: str) -> tuple[list[float], list[float], list[list[f
     twa = [float(r[0]) for r in rows[1:]]
     speed = [[float(c) if c.strip() else 0.0 for c in r[1:]] for r in rows[1:]]
     return tws, twa, speed
+
+
+def _qt_to_double(cell: str) -> float:
+    """``QString::toDouble``: surrounding whitespace allowed, 0 for a text that is not a number."""
+    try:
+        return float(cell.strip())
+    except ValueError:
+        return 0.0
+
+
+@dataclass
+class QtVlmPolar:
+    tws: list[float]
+    twa: list[float]
+    data: list[float]  # polar_data, row-major [twa][tws]
+
+    def speed(self, tws: float, twa: float) -> float:
+        """``Polar::myGetSpeed``: clamp to the table, bracket TWA and TWS, bilinear interpolation."""
+        twa = abs(twa)
+        tws = min(max(tws, self.tws[0]), self.tws[-1])
+        twa = min(max(twa, self.twa[0]), self.twa[-1])
+        mid_twa, mid_tws = len(self.twa) // 2, len(self.tws) // 2  # qRound(count / 2) of an int division
+        k = mid_twa if twa >= self.twa[mid_twa] else 0
+        i2 = next((i for i in range(k, len(self.twa)) if twa <= self.twa[i]), len(self.twa) - 1)
+        i1 = i2 if self.twa[i2] == twa else i2 - 1
+        k = mid_tws if tws >= self.tws[mid_tws] else 0
+        k2 = next((i for i in range(k, len(self.tws)) if tws <= self.tws[i]), len(self.tws) - 1)
+        k1 = k2 if self.tws[k2] == tws else k2 - 1
+        n = len(self.tws)
+        a, b, c, d = (self.data[n * i1 + k1], self.data[n * i2 + k1], self.data[n * i1 + k2],
+                      self.data[n * i2 + k2])
+        inf = a if i1 == i2 else a + (twa - self.twa[i1]) * (b - a) / (self.twa[i2] - self.twa[i1])
+        sup = c if i1 == i2 else c + (twa - self.twa[i1]) * (d - c) / (self.twa[i2] - self.twa[i1])
+        if sup == inf:
+            return inf
+        if k1 == k2:
+            return (inf + sup) / 2.0
+        return inf + (tws - self.tws[k1]) * (sup - inf) / (self.tws[k2] - self.tws[k1])
+
+    def best_vmg(self, tws: float) -> dict[str, tuple[float, float]]:
+        """The pre-computed best VMG angles at ``tws`` (``getBvmgUp``/``getBvmgDown``: the entry of
+        ``qRound(tws * 10)``, computed at the TWS reached by adding 0.1 that many times), and the VMG
+        the router makes there: {"beat"/"run": (angle [deg], speed(angle) |cos angle| [kn])}."""
+        ws = 0.0
+        for _ in range(round(tws * 10)):
+            ws += 0.1
+        wa_u, wa_d, up, down, wa = 0.0, 180.0, 0.0, 0.0, 0.0
+        while wa < 181.0:  # 1 deg scan
+            v = self.speed(ws, wa) * math.cos(math.radians(wa))
+            if up < v:
+                up, wa_u = v, wa
+            if down > v:
+                down, wa_d = v, wa
+            wa = float(round(wa + 1))
+        wa_u = self._refine(ws, wa_u, 1.0)
+        wa_d = self._refine(ws, wa_d, -1.0)
+        return {key: (w, self.speed(ws, w) * abs(math.cos(math.radians(w))))
+                for key, w in (("beat", wa_u), ("run", wa_d))}
+
+    def _refine(self, ws: float, centre: float, sign: float) -> float:
+        """The 0.1 deg scan from ``centre - 1`` to ``centre + 1`` (limits 0 and 1-180), best kept."""
+        wa, limit = centre - 1, centre + 1
+        wa = 0.0 if wa < 0 else wa
+        limit = min(max(limit, 1.0), 180.0)
+        best, at = 0.0, centre
+        while wa < limit + 0.1:
+            v = sign * self.speed(ws, wa) * math.cos(math.radians(wa))
+            if best < v:
+                best, at = v, wa
+            wa += 0.1
+        return at
+
+
+def qtvlm_polar(text: str, csv: bool = False) -> QtVlmPolar:
+    """``Polar::setPolarName`` on the text of a ``.pol`` (TAB) or ``.csv`` (``;``) file."""
+    lines = text.split("\n")
+    sep = ";" if csv else "\t"
+    head = lines[0].replace('"', "").split(sep)
+    if head[0].upper() not in ("TWA\\TWS", "TWA/TWS", "TWA"):
+        raise ValueError(f"invalid (must start with TWA\\TWS, not {head[0]!r})")
+    tws: list[float] = []
+    for cell in head[1:]:
+        v = _qt_to_double(cell)
+        if tws and v <= tws[-1]:
+            break
+        tws.append(v)
+    missing0 = tws[0] != 0.0
+    twa, data = [], []
+    for k, line in enumerate(lines[1:]):
+        if k == len(lines) - 2 and line == "":
+            break  # readLine() gives null after the last line ending
+        cells = line.replace('"', "").split(sep)
+        if k == 0 and _qt_to_double(cells[0]) != 0.0:
+            data += [0.0] * (len(tws) + int(missing0))
+            twa.append(0.0)
+        twa.append(_qt_to_double(cells[0]))
+        if missing0:
+            data.append(0.0)
+        row = [_qt_to_double(c) for c in cells[1:len(tws) + 1]]
+        data += row + [0.0] * (len(tws) - len(row))
+    return QtVlmPolar(([0.0] if missing0 else []) + tws, twa, data)

@@ -205,3 +205,23 @@ def test_atomic_write_failure_keeps_old_file(tmp_path, monkeypatch):
         atomic_write_text(p, "new")
     assert p.read_text() == "old"
     assert os.listdir(tmp_path) == ["f.txt"]
+
+
+def test_export_command_writes_the_cells_sources_beside_a_navigation_table(tmp_path):
+    from click.testing import CliRunner
+
+    from vpp.cli import main
+
+    df = synthetic_polar(fail=[(10.0, 90.0)])
+    src = tmp_path / "boat.csv"
+    df.to_csv(src, index=False)
+    r = CliRunner().invoke(main, ["export", str(src), "--format", "qtvlm", "-o", str(tmp_path / "b.pol")])
+    assert r.exit_code == 0, r.output
+    assert "interpolated along the solved curve" in r.output and "b.pol.cells.csv" in r.output
+    cells = pd.read_csv(tmp_path / "b.pol.cells.csv", comment="#", index_col=0)
+    back = read_exported_polar(tmp_path / "b.pol", "qtvlm")
+    assert list(cells.index) == list(back.twa_deg[1:])  # every row but the 0 deg anchor
+    assert cells.loc[90, "10"] == "interpolated" and cells.loc[90, "8"] == "solved"
+    assert cells.loc[180, "6"] == "solved" and cells.loc[30, "6"] == "pinching"
+    r = CliRunner().invoke(main, ["export", str(src), "--format", "csv-grid", "-o", str(tmp_path / "g.csv")])
+    assert r.exit_code == 0 and not (tmp_path / "g.csv.cells.csv").exists()

@@ -14,10 +14,12 @@ EXPORT_CHOICES = ("expedition", "opencpn", "qtvlm", "csv-grid", "targets")
 @click.command("export")
 @click.argument("polar_csv", type=click.Path(dir_okay=False))
 @click.option("--format", "fmt", type=click.Choice(EXPORT_CHOICES),
-              help="expedition: Expedition polar text (beat/run targets in place); opencpn: TWA x TWS grid "
-                   "for OpenCPN weather routing (0 deg, beat and run rows, blank cells); qtvlm: TAB-separated "
-                   ".pol; csv-grid: plain CSV grid; targets: beat/run targets CSV plus Expedition polar, heel "
-                   "and leeway tables beside it. Default: from the suffix (.pol -> qtvlm).")
+              help="expedition: Expedition polar text (beat/run targets in place, 180 last); opencpn: TWA x TWS "
+                   "grid for OpenCPN weather routing (1 deg rows 30-180); qtvlm: TAB-separated .pol (5 deg rows "
+                   "30-180 plus beat and run); these three hold every cell, and OUTPUT.cells.csv beside says "
+                   "which were solved and which interpolated. csv-grid: the solved grid points only; targets: "
+                   "beat/run targets CSV plus Expedition polar, heel and leeway tables beside it. Default: from "
+                   "the suffix (.pol -> qtvlm).")
 @click.option("-o", "--output", "output", required=True, type=click.Path(dir_okay=False), help="File to write.")
 @click.option("--decimals", default=2, show_default=True, type=click.IntRange(0, 6), help="Decimals of boat speed.")
 @reporting_errors
@@ -25,7 +27,8 @@ def export(polar_csv, fmt, output, decimals):
     """Export POLAR_CSV (written by `vpp polar`) for navigation software."""
     from pathlib import Path
 
-    from vpp.io.export import SUFFIX_FORMATS, export_polar, write_targets
+    from vpp.io.atomic import atomic_write_text
+    from vpp.io.export import SUFFIX_FORMATS, TABLES, cell_sources_text, export_polar, write_targets
     from vpp.io.polar_table import PolarFormatError, read_polar_csv
 
     out = Path(output)
@@ -47,11 +50,12 @@ def export(polar_csv, fmt, output, decimals):
             paths = [export_polar(df, fmt, out, decimals=decimals, title=Path(polar_csv).stem)]
     except ValueError as e:
         raise InputError(f"{polar_csv}: {e}") from None
+    if fmt in TABLES:  # a navigation table: say where its cells came from, beside it
+        text = cell_sources_text(df, fmt)
+        paths.append(atomic_write_text(out.with_name(out.name + ".cells.csv"), text))
+        click.echo(f"{out}: {text.splitlines()[0].split(': ', 1)[1]}")
     for p in paths:
         click.echo(f"wrote {p}")
-        if p.suffix == ".txt" and "no solved angle beyond the run" in p.read_text(encoding="utf-8"):
-            click.echo(f"warning: {p}: some TWS lines have no solved angle beyond the run, so Expedition "
-                       "reads a grid angle as the run target; solve TWA 180 (--twa ...,180)", err=True)
 
 
 COMMANDS = (export,)

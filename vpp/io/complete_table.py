@@ -7,24 +7,32 @@ only, or blanks where a point failed) into beat and run VMG several per cent off
 the navigation exports are written from a *complete* table (:func:`complete_grid`):
 
 rows
-    5 deg steps from :data:`FIRST_TWA` to 180 deg, every solved grid angle, and the beat and run
-    angle of every TWS (rounded to ``angle_decimals``: whole degrees for the grid readers, whose
-    row lookup expects them; see :mod:`vpp.io.export`).
+    5 deg steps from :data:`FIRST_TWA` to 180 deg (1 deg steps for OpenCPN, see :mod:`vpp.io.export`),
+    every solved grid angle, and the beat and run angle of every TWS (rounded to ``angle_decimals``:
+    whole degrees for the grid readers, whose row lookup expects them).
 cells, per TWS (one column), from the solved points of that TWS: the grid points that converged,
     the optimum beat and the optimum run (their angles and speeds, speed = VMG / abs(cos TWA)):
 
     ``solved``
         the solved grid value at that angle (or the beat/run speed at its exact angle).
     ``interpolated``
-        between two solved angles: the monotone cubic (PCHIP, :func:`vpp.util.pchip.pchip`) of
-        boat speed through the solved points, capped so that no angle makes more VMG than the
-        solved optimum (``V |cos TWA| <= VMG_beat`` below 90 deg, ``<= VMG_run`` above): the
+        between two solved angles: the cubic Hermite curve of boat speed through the solved
+        points, with the shape-preserving PCHIP slopes (:func:`vpp.util.pchip.pchip_slopes`) at the
+        grid points and, at the beat and the run, the slope their optimality fixes: VMG
+        ``V cos TWA`` is stationary there, so ``dV/dTWA = V tan TWA`` (PCHIP alone would make
+        the speed flat at a run that is the fastest point, and a router reading past it would
+        find 0.6 % more VMG than the boat has). Then capped so that no angle makes more VMG than
+        the solved optimum (``V |cos TWA| <= VMG_beat`` below 90 deg, ``<= VMG_run`` above): the
         beat and run are the maxima of VMG over all angles, so a value above the cap is an
         artefact of the interpolant, not of the boat.
     ``pinching``
-        below the smallest solved angle: VMG falls linearly from that point's VMG to 0 at 0 deg
-        (head to wind), i.e. ``V = VMG_0 (TWA / TWA_0) / cos TWA``. Every such angle makes less
-        VMG than the optimum beat, so a router never beats there.
+        below the smallest solved angle TWA_0 (the beat, as a rule): VMG falls from that point's
+        VMG_0 to 0 at 0 deg (head to wind) along the parabola that is flat at TWA_0,
+        ``VMG = VMG_0 r (2 - r)`` with ``r = TWA / TWA_0``, i.e. ``V = VMG / cos TWA``. It is the
+        lowest-order curve through the two things known there: no VMG head to wind, and the beat
+        is a maximum of VMG (zero slope), so rounding the beat angle down by 0.5 deg costs 0.02 %
+        of VMG, not the 1.3 % of a straight line. Every such angle makes less VMG than TWA_0, so a
+        router never beats there. (Where TWA_0 >= 90 deg: speed linear from 0 at 0 deg.)
     ``held``
         beyond the largest solved angle: that point's VMG held out to 180 deg, i.e.
         ``V = V_L |cos TWA_L| / |cos TWA|`` (its speed held where TWA_L < 90 deg). Past the
@@ -42,7 +50,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from vpp.io.polar_table import PolarGrid
-from vpp.util.pchip import pchip
+from vpp.util.pchip import interval, pchip_slopes
 
 #: smallest TWA of the 5 deg rows [deg]
 FIRST_TWA = 30.0
@@ -72,29 +80,43 @@ class CompleteGrid:
                 f"{c['held']} beyond the largest (its VMG held to 180 deg)")
 
 
-def _nodes(grid: PolarGrid, j: int) -> tuple[np.ndarray, np.ndarray]:
-    """The solved (TWA [deg], speed [kn]) points of TWS column ``j``, sorted, one per angle."""
+def _nodes(grid: PolarGrid, j: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The solved (TWA [deg], speed [kn]) points of TWS column ``j``, sorted, one per angle, and whether
+    each is an optimum (beat or run)."""
     pts = {float(a): float(v) for a, v in zip(grid.twa_deg, grid.speed_kn[:, j]) if np.isfinite(v)}
+    optima = set()
     for ang, vmg in ((grid.beat_angle_deg[j], grid.beat_vmg_kn[j]), (grid.run_angle_deg[j], grid.run_vmg_kn[j])):
         if np.isfinite(ang) and np.isfinite(vmg):
             pts.setdefault(float(ang), float(vmg / abs(np.cos(np.radians(ang)))))
+            optima.add(float(ang))
     a = np.array(sorted(pts))
-    return a, np.array([pts[x] for x in a])
+    return a, np.array([pts[x] for x in a]), np.isin(a, list(optima))
+
+
+def _curve(a: np.ndarray, v: np.ndarray, optimum: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """The cubic Hermite curve through (a, v) at ``x`` (module notes: PCHIP slopes, V tan TWA at optima)."""
+    if a.size == 1:
+        return np.full(x.shape, v[0])
+    d = pchip_slopes(a, v)
+    d[optimum] = v[optimum] * np.tan(np.radians(a[optimum])) * np.pi / 180.0  # [kn/deg]
+    k = interval(a, x)
+    h = a[k + 1] - a[k]
+    t = (x - a[k]) / h
+    t2, t3 = t * t, t * t * t
+    return ((2 * t3 - 3 * t2 + 1) * v[k] + (t3 - 2 * t2 + t) * h * d[k] + (-2 * t3 + 3 * t2) * v[k + 1]
+            + (t3 - t2) * h * d[k + 1])
 
 
 def column_speeds(grid: PolarGrid, j: int, twa_deg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Speeds [kn] and sources at ``twa_deg`` along the solved curve of TWS column ``j`` (module notes)."""
     x = np.asarray(twa_deg, dtype=float)
-    a, v = _nodes(grid, j)
+    a, v, optimum = _nodes(grid, j)
     speed, source = np.full(x.shape, np.nan), np.full(x.shape, "", dtype=object)
     if a.size == 0:
         return speed, source
     cos = np.cos(np.radians(x))
     inside = (x >= a[0]) & (x <= a[-1])
-    if a.size > 1:
-        speed[inside] = pchip(a, v, x[inside])
-    else:
-        speed[inside] = v[0]
+    speed[inside] = _curve(a, v, optimum, x[inside])
     with np.errstate(divide="ignore"):
         for vmg, side in ((grid.beat_vmg_kn[j], cos > 0), (grid.run_vmg_kn[j], cos < 0)):
             if np.isfinite(vmg):
@@ -104,8 +126,9 @@ def column_speeds(grid: PolarGrid, j: int, twa_deg: np.ndarray) -> tuple[np.ndar
     source[np.isin(x, a)] = "solved"
     speed[np.isin(x, a)] = v[np.searchsorted(a, x[np.isin(x, a)])]
     low, high = x < a[0], x > a[-1]
+    r = x[low] / a[0]
     vmg0 = v[0] * np.cos(np.radians(a[0]))
-    speed[low] = (vmg0 * x[low] / a[0] / cos[low]) if a[0] < 90 else v[0] * x[low] / a[0]
+    speed[low] = (vmg0 * r * (2.0 - r) / cos[low]) if a[0] < 90 else v[0] * r
     source[low] = "pinching"
     vmg_l = v[-1] * abs(np.cos(np.radians(a[-1])))
     speed[high] = vmg_l / np.abs(cos[high]) if a[-1] > 90 else v[-1]
@@ -113,20 +136,23 @@ def column_speeds(grid: PolarGrid, j: int, twa_deg: np.ndarray) -> tuple[np.ndar
     return speed, source
 
 
-def table_angles(grid: PolarGrid, angle_decimals: int = 0, optima: bool = True) -> np.ndarray:
-    """The rows of the complete table [deg]: 5 deg steps from :data:`FIRST_TWA` to 180, the solved grid
-    angles, and (``optima``) the beat and run angles rounded to ``angle_decimals``."""
-    steps = np.arange(FIRST_TWA, 180.0 + 1e-9, TWA_STEP)
+def table_angles(grid: PolarGrid, angle_decimals: int = 0, optima: bool = True,
+                 step: float = TWA_STEP) -> np.ndarray:
+    """The rows of the complete table [deg]: ``step`` deg steps from :data:`FIRST_TWA` to 180, the solved
+    grid angles, and (``optima``) the beat and run angles rounded to ``angle_decimals``; with
+    ``angle_decimals=0`` only whole degrees (a fractional grid angle is then carried by the curve)."""
+    steps = np.arange(FIRST_TWA, 180.0 + 1e-9, step)
     optima = np.concatenate([grid.beat_angle_deg, grid.run_angle_deg]) if optima else np.array([])
     optima = np.round(optima[np.isfinite(optima)], angle_decimals)
     rows = np.unique(np.concatenate([steps, grid.twa_deg, optima]))
-    return rows[(rows > 0) & (rows <= 180)]
+    rows = rows[(rows > 0) & (rows <= 180)]
+    return rows[rows == np.round(rows)] if angle_decimals == 0 else rows
 
 
-def complete_grid(grid: PolarGrid, angle_decimals: int = 0) -> CompleteGrid:
+def complete_grid(grid: PolarGrid, angle_decimals: int = 0, step: float = TWA_STEP) -> CompleteGrid:
     """The complete table of ``grid`` (module notes): rows :func:`table_angles`, each cell from the
     solved curve of its TWS; the beat and run per TWS are kept as solved."""
-    twa = table_angles(grid, angle_decimals)
+    twa = table_angles(grid, angle_decimals, step=step)
     speed = np.full((twa.size, grid.tws_kn.size), np.nan)
     source = np.full(speed.shape, "", dtype=object)
     for j in range(grid.tws_kn.size):

@@ -4,56 +4,60 @@ Formats (:data:`FORMATS`, name -> (writer, reader)). Knots and degrees, ``.`` as
 separator, boat speed with ``decimals`` places (2 by default), the optimum beat and run angles
 with one decimal. Each format carries what its reader can use:
 
+The three navigation formats are written from the *complete table* of
+:mod:`vpp.io.complete_table`: 5 deg rows from 30 to 180 deg plus the solved grid angles and the beat and
+run rows, every cell filled (solved, interpolated along the solved curve, "pinching" below the smallest
+solved angle, or "held" beyond the largest), so that no reader fills a blank its own way and every
+TWA up to 180 deg can be sailed. Each file says where its cells came from (below), and
+:func:`cell_sources_text` gives the source of every cell as a CSV grid.
+
 ``expedition``
     Expedition's polar text file: one line per TWS, tab-separated, the TWS first and then
     ``TWA  BSP`` pairs in increasing TWA::
 
         !Expedition polar - YD-41, written by vpp 0.1 (TWS kn; TWA deg, BSP kn pairs)
-        10\t0\t0.00\t39.6\t7.12\t52\t7.62 ... 135\t7.90\t148.4\t7.29\t150\t7.27
+        ! TWS 10: interpolated 40 45 50 55 65 70 ... 145; held 180
+        10\t0\t0.00\t38.8\t7.02\t40\t7.11\t45\t7.38 ... 145\t7.40\t148.1\t7.26\t180\t6.18
 
     Expedition takes the 2nd-smallest TWA of a line as the beat target and the 2nd-largest as the
     run target (Deckman/Expedition polar notes, quoted in weather_routing_pi's
-    ``polar_file_conversion.adoc``), so the beat and run belong inside the polar, between an
-    anchor on each side. A line is therefore: the head-to-wind anchor ``0 0`` (no boat speed
-    head to wind), the beat pair, the grid angles strictly between the beat and run angles, the
-    run pair, and one solved angle beyond the run (180 deg where solved, else the largest grid
-    angle beyond the run). Grid angles below the beat angle, or between the run and that last
-    angle, would displace the targets and are left out (a ``!`` comment says how many). A line
-    with no solved angle beyond the run ends at the run pair, and a ``!`` comment says that
-    Expedition will then read its run target from the grid (solve TWA 180 to avoid it). A
-    failed point is left out of its line; lines may differ in length (the format allows it).
-    Lines starting with ``!`` are comments (Expedition's manual).
+    ``polar_file_conversion.adoc``), and the last TWA is "ideally 180". So a line is: the
+    head-to-wind anchor ``0 0``, the beat pair (angle to 0.1 deg), the complete table's angles
+    strictly between the beat and run angles, the run pair, and 180 deg. Angles below the beat or
+    between the run and 180 would displace the targets and are left out. A ``!`` comment per TWS
+    names the angles of its line that were not solved, by source. Lines starting with ``!`` are
+    comments (Expedition's manual).
 ``opencpn``
-    The TWA x TWS grid of OpenCPN's weather_routing_pi (``Polar::Open`` in ``src/Polar.cpp``):
-    first token ``TWA\TWS``, then strictly increasing TWS; one row per TWA, strictly increasing
-    within 0-180, ``;``-separated. That reader fills a blank cell by interpolation (first in TWS
-    along the row, then in TWA down the column) and reads ``0.0`` as a course that cannot be
-    sailed. So the file has a ``0`` row of ``0.0`` (head to wind: the router interpolates
-    pinching speeds instead of answering "angle too low"), the grid rows, one row per optimum
-    beat and run angle holding that TWS's speed with the other cells blank, and blank cells
-    where a point failed::
+    The TWA x TWS grid of OpenCPN's weather_routing_pi (``Polar::Open`` in ``src/Polar.cpp``): an
+    optional description line (here: how many cells are solved, interpolated, pinching, held), the
+    header ``TWA\TWS`` and strictly increasing TWS, then one row per TWA, ``;``-separated. A ``0`` row
+    of ``0.0`` opens it (head to wind: "0.0" is a course that cannot be sailed, and the router
+    interpolates pinching speeds above it), then the complete table in **1 deg** rows from 30 to
+    180 deg::
 
+        vpp 0.1 polar of YD-41: 612 of 1359 cells solved, ...
         TWA\TWS;6;8;10
         0;0.0;0.0;0.0
-        40;;;7.12
-        41;4.84;;
-        42;;6.48;
-        52;5.76;6.61;7.62
+        30;3.05;3.61;4.12
+        31;3.17;3.75;4.27
 
-    The beat and run rows sit at whole degrees (the optimum angle rounded, at most 0.5 deg off):
-    ``Polar::Speed`` finds a row pair by ``degree_step_index[floor(twa)]``, which for rows less
-    than a degree apart picks a neighbouring pair and extrapolates (a 0.8 deg spacing gave 17 %
-    errors in a test); with whole-degree rows a lookup at a row's angle returns that row's value.
-    Where a grid angle and a beat/run angle share a row, the grid point keeps its cell.
+    ``Polar::Speed`` finds its row pair by ``degree_step_index[floor(twa)]``: at a TWA between whole
+    degrees k and k+1 it extrapolates the segment that *ends* at row k. With rows less than a degree
+    apart it picks a neighbouring pair (a 0.8 deg spacing gave 17 % errors in a test); with rows
+    several degrees apart the extrapolation past a row overshoots near the optimum (the router's
+    beat VMG came out 1.7 % high with 5 deg rows). With 1 deg rows it overshoots by less than
+    0.3 %. A grid angle that is not a whole degree is carried by the curve, not by a row of its own.
+    No cell is blank (a blank is filled by the plugin, across TWS first).
 ``qtvlm``
-    qtVlm's ``.pol``: the same grid, TAB-separated, first cell ``TWA\TWS``, LF endings (qtVlm
-    manual; VLM polar notes). Its reader takes a blank cell as 0.0 kn ("whites are valid, value =
-    0.0"), not as "interpolate", so neither sparse beat/run rows nor failed points can be written
-    (a failed point is refused with its cells named); qtVlm finds the VMG optimum itself from the
-    grid. A ``0`` row of zeros opens it, as in VLM polars.
+    qtVlm's ``.pol``: the complete table in 5 deg rows plus the whole-degree beat and run rows,
+    TAB-separated, first cell ``TWA\TWS``, LF endings, opened by a ``0`` row of zeros (qtVlm manual;
+    VLM polar notes). Its reader interpolates linearly between rows, takes a blank cell as 0.0 kn,
+    and finds the VMG optimum itself from the grid, so every cell is written; a TWS with no solved
+    point at all is refused, with its cells named. The format has no comments: the cells' sources
+    are only in :func:`cell_sources_text`.
 ``csv-grid``
-    Plain comma-separated grid, TWA rows x TWS columns, first cell ``twa/tws`` (so OpenCPN reads
-    it too); a failed point is an empty cell.
+    The solved data, not a navigation table: a plain comma-separated grid of the solved grid
+    points, TWA rows x TWS columns, first cell ``twa/tws``; a failed point is an empty cell.
 
 Targets (:func:`targets_frame`, :func:`expedition_table_text`): per TWS, the beat and run boat
 speed, TWA, VMG, heel, leeway, AWA, AWS, sail set, flat and reef as a CSV (the content of ORC's
@@ -75,7 +79,15 @@ import numpy as np
 import pandas as pd
 
 from vpp.io.atomic import atomic_write_text
-from vpp.io.complete_table import SOURCES, CompleteGrid, column_speeds, complete_grid, table_angles
+from vpp.io.complete_table import (
+    SOURCES,
+    TWA_STEP,
+    CompleteGrid,
+    column_speeds,
+    complete_grid,
+    sources_csv_text,
+    table_angles,
+)
 from vpp.io.polar_table import PolarFormatError, PolarGrid, validate_polar_frame
 
 Reader = Callable[[str], PolarGrid]
@@ -282,9 +294,9 @@ def _read_grid(text: str, name: str) -> PolarGrid:
     return PolarGrid.from_grid(tws, twa, np.array(rows, dtype=float))
 
 
-def _complete_rows(grid: PolarGrid) -> tuple[dict[float, dict[int, float]], CompleteGrid]:
+def _complete_rows(grid: PolarGrid, step: float = TWA_STEP) -> tuple[dict[float, dict[int, float]], CompleteGrid]:
     """Rows {TWA: {TWS index: speed}} of the complete table at whole degrees, opened by a 0 deg row of 0."""
-    table = complete_grid(grid, angle_decimals=0)
+    table = complete_grid(grid, angle_decimals=0, step=step)
     rows = _grid_rows(table.grid)
     rows[0.0] = dict.fromkeys(range(grid.tws_kn.size), 0.0)
     return rows, table
@@ -295,7 +307,7 @@ def write_opencpn(grid: PolarGrid, decimals: int = 2, title: str = "") -> str:
     ``0.0`` and a description line that says where the cells came from (module notes)."""
     from vpp import __version__
 
-    rows, table = _complete_rows(grid)
+    rows, table = _complete_rows(grid, step=1.0)
     desc = f"vpp {__version__} polar{' of ' + title if title else ''}: {table.summary()}"
     return desc.replace(";", ",") + "\n" + _grid_text(grid.tws_kn, rows, decimals, ";", "TWA\\TWS")
 
@@ -328,6 +340,21 @@ def write_csv_grid(grid: PolarGrid, decimals: int = 2, title: str = "") -> str:
 def read_csv_grid(text: str) -> PolarGrid:
     """Read the plain CSV grid."""
     return _read_grid(text, "csv-grid")
+
+
+#: The complete table each navigation format holds: format -> (angle decimals of the beat/run rows, row step).
+TABLES = {"expedition": (ANGLE_DECIMALS, TWA_STEP), "opencpn": (0, 1.0), "qtvlm": (0, TWA_STEP)}
+
+
+def cell_sources_text(polar: pd.DataFrame | PolarGrid, format: str) -> str:
+    """Where each cell of ``format``'s export of ``polar`` came from, as a CSV grid of
+    :data:`vpp.io.complete_table.SOURCES` (TWA rows x TWS columns), after a one-line summary comment."""
+    _format(format)
+    if format not in TABLES:
+        raise ValueError(f"the {format} format holds the solved points only; its cells have no other source")
+    decimals, step = TABLES[format]
+    table = complete_grid(_as_grid(polar), angle_decimals=decimals, step=step)
+    return f"# {format} export: {table.summary()}\n" + sources_csv_text(table)
 
 
 #: Export formats: name -> (writer(grid, decimals, title) -> text, reader(text) -> PolarGrid).
