@@ -41,3 +41,59 @@ def test_polar_progress_counts_points_not_rows():
     cb = polar_progress(False, n_twa=8, stream=out)  # 8 grid angles + beat + run per row
     cb(3, 3)
     assert "30/30 points" in out.getvalue()
+
+
+def _fake_rows(monkeypatch, step):
+    """solve_sets_row replaced by a fake that takes ``step()`` per TWS row and returns one record."""
+    from vpp.solve import sweep
+
+    def fake(boat, names, tws, twas, beat, run, waves_key, sea, model, seeds, skip):
+        step()
+        return {n: [{"sail_set": n, "tws": tws}] for n in names}, seeds, {}
+
+    monkeypatch.setattr(sweep, "solve_sets_row", fake)
+    monkeypatch.setattr(sweep, "_equilibrium", lambda *a: None)  # the parent builds nothing for the fake
+    return sweep
+
+
+def _solve(sweep, n_rows, jobs, progress):
+    tws = [float(t) for t in range(1, n_rows + 1)]
+    return sweep._solve_rows(None, ["a"], tws, [], False, False, None, dict.fromkeys(tws, (0.0, 1.0)), None,
+                             jobs, progress)
+
+
+def test_polar_progress_advances_per_row_with_the_eta_from_the_rows_done(monkeypatch):
+    """A slow fake solve (2 s a row on a fake clock, 5 rows in 2 chains): a line per row, the clock
+    started before the first row, and the ETA the mean time of the rows done times the rows left."""
+    clock, out = Clock(), io.StringIO()
+    sweep = _fake_rows(monkeypatch, lambda: setattr(clock, "t", clock.t + 2.0))
+    p = PlainProgress("solving", "rows", out, interval=0.0, clock=clock)
+    records = _solve(sweep, 5, 1, p)
+    assert [r["tws"] for r in records] == [1.0, 2.0, 3.0, 4.0, 5.0]
+    assert out.getvalue().splitlines() == [
+        "solving: 0/5 rows (0%), 0:00 elapsed",
+        "solving: 1/5 rows (20%), 0:02 elapsed, ETA 0:08",
+        "solving: 2/5 rows (40%), 0:04 elapsed, ETA 0:06",
+        "solving: 3/5 rows (60%), 0:06 elapsed, ETA 0:04",
+        "solving: 4/5 rows (80%), 0:08 elapsed, ETA 0:02",
+        "solving: 5/5 rows (100%), 0:10 elapsed"]
+
+
+def test_rows_solved_in_forked_workers_are_reported_in_order_up_to_the_total(monkeypatch):
+    import time
+
+    calls = []
+    sweep = _fake_rows(monkeypatch, lambda: time.sleep(0.05))
+    records = _solve(sweep, 6, 2, lambda done, total: calls.append((done, total)))
+    assert len(records) == 6
+    assert calls[0] == (0, 6) and calls[-1] == (6, 6)
+    done = [d for d, _ in calls]
+    assert done == sorted(set(done))  # each count once, never backwards
+
+
+def test_no_progress_callback_means_no_counter(monkeypatch):
+    from vpp.util import progress
+
+    sweep = _fake_rows(monkeypatch, lambda: None)
+    assert len(_solve(sweep, 3, 1, None)) == 3
+    assert progress._ACTIVE is None

@@ -33,6 +33,7 @@ from vpp.solve.row import (
     optimum,
     record,
 )
+from vpp.util.progress import row_done, solving_rows
 from vpp.util.units import DEG, KNOT
 
 if TYPE_CHECKING:  # pandas is imported while the workers solve (``_solve_rows``), not before they start
@@ -125,6 +126,7 @@ def solve_chain(boat: Boat, names: Sequence[str], tws_list: Sequence[float], twa
         recs, seeds, lost = solve_sets_row(boat, names, t, twas, beat, run, waves_key, seas[t], model, seeds, skip)
         records += [r for n in names for r in recs[n]]
         prev_tws = t
+        row_done()
     return records
 
 
@@ -217,7 +219,7 @@ def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[fl
     waves : a :class:`vpp.waves.polar_term.Waves` (a fixed sea state or a wind sea), None for calm
         water, or "boat" (default) for the boat file's ``waves`` block (calm if it has none). Each
         point feels the mean added resistance at its own speed and heading.
-    progress : called as ``progress(done_rows, total_rows)``.
+    progress : called as ``progress(done_rows, total_rows)``: once with 0 before solving, then per solved TWS row.
     while_solving : called once in this process while worker processes solve (before solving when there
         is one process), e.g. to import what writing the results needs: the parent is otherwise idle then.
     coupled : trim and sinkage act on the resistance and the crew's fore-aft position is optimised
@@ -302,32 +304,28 @@ def _solve_rows(boat, names, tws_ms, twa_rad, beat, run, waves_key, seas, model,
     pandas, which the tables need next, and calls ``while_solving``: forked before, the workers do not
     carry those modules, and the imports cost the parent's idle time instead of the command's."""
     chunks = _chunks(tws_ms)
-    total, done = len(tws_ms), 0
     records: list[dict] = []
     args = (twa_rad, beat, run, waves_key, seas, model, every_set)
     if jobs > 1 and len(chunks) > 1:
         for n in names:  # build in the parent: forked workers inherit the NLPs instead of rebuilding
             _equilibrium(boat, n, waves_key, model)
-    if jobs <= 1 or len(chunks) == 1:
-        _prepare(while_solving)
-        for c in chunks:
-            records += solve_chain(boat, names, c, *args)
-            done += len(c)
-            if progress:
-                progress(done, total)
-    else:
-        ctx = mp.get_context("fork")
-        from vpp.util.procs import die_with_parent  # workers exit if this process is killed
-
-        with ProcessPoolExecutor(max_workers=min(jobs, len(chunks)), mp_context=ctx, initializer=die_with_parent,
-                                 initargs=(os.getpid(),)) as ex:
-            futs = [ex.submit(solve_chain, boat, names, c, *args) for c in chunks]
+    with solving_rows(progress, len(tws_ms)) as rows:  # progress per TWS row (solve_chain's row_done)
+        if jobs <= 1 or len(chunks) == 1:
             _prepare(while_solving)
-            for c, f in zip(chunks, futs):
-                records += f.result()
-                done += len(c)
-                if progress:
-                    progress(done, total)
+            for c in chunks:
+                records += solve_chain(boat, names, c, *args)
+        else:
+            ctx = mp.get_context("fork")
+            from vpp.util.procs import die_with_parent  # workers exit if this process is killed
+
+            with ProcessPoolExecutor(max_workers=min(jobs, len(chunks)), mp_context=ctx,
+                                     initializer=die_with_parent, initargs=(os.getpid(),)) as ex:
+                futs = [ex.submit(solve_chain, boat, names, c, *args) for c in chunks]
+                _prepare(while_solving)
+                if rows is not None:
+                    rows.wait(futs)
+                for f in futs:
+                    records += f.result()
     order = {n: i for i, n in enumerate(names)}
     return sorted(records, key=lambda r: order[r["sail_set"]])  # stable: TWS order within each set
 

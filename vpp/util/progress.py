@@ -2,6 +2,8 @@
 
 A progress callback is called as ``progress(done, total)`` by the library (grid points of a polar,
 variants of a batch, boats of a comparison, certificates of an import); it never changes results.
+A polar reports once before it starts (``0``, so the clock and the ETA count from the start) and then
+per solved TWS row, in this process or in forked workers (:func:`solving_rows`, :func:`row_done`).
 On a terminal it drives a ``tqdm`` bar (rate and ETA included); when stderr is a file or a pipe
 (CI logs, ``2> log``) it prints one line at the start, then at most one every ``interval`` seconds,
 and one at the end, e.g. ``solving: 120/600 points (20%), 0:12 elapsed, ETA 0:48``.
@@ -9,9 +11,13 @@ and one at the end, e.g. ``solving: 120/600 points (20%), 0:12 elapsed, ETA 0:48
 
 from __future__ import annotations
 
+import contextlib
+import multiprocessing as mp
+import os
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import FIRST_EXCEPTION, Future, wait
 from typing import TextIO
 
 #: seconds between two plain progress lines when stderr is not a terminal
@@ -86,8 +92,9 @@ def progress_callback(quiet: bool, label: str, unit: str = "items",
 
 def polar_progress(quiet: bool, n_twa: int, label: str = "solving", stream: TextIO | None = None,
                    beat: bool = True, run: bool = True) -> Callable[[int, int], None] | None:
-    """Progress of :func:`vpp.solve_polar` in points: it reports finished TWS rows (every sail set at one
-    TWS, i.e. ``n_twa`` grid points plus the beat and the run of the table), shown here as points."""
+    """Progress of :func:`vpp.solve_polar` in points: it reports each finished TWS row (every sail set at
+    one TWS, i.e. ``n_twa`` grid points plus the beat and the run of the table), shown here as points,
+    with the ETA from the rows done."""
     cb = progress_callback(quiet, label, "points", stream)
     if cb is None:
         return None
@@ -97,3 +104,66 @@ def polar_progress(quiet: bool, n_twa: int, label: str = "solving", stream: Text
         cb(done * per_row, total * per_row)
 
     return rows_to_points
+
+
+#: seconds between two looks at the workers' row count while they solve
+POLL_S = 0.25
+
+
+class RowCounter:
+    """Rows solved so far, counted in a shared integer that forked workers inherit; reports to
+    ``progress`` from the process that made it (directly for its own rows, by polling for the workers')."""
+
+    def __init__(self, progress: Callable[[int, int], None], total: int):
+        self.progress, self.total, self.owner = progress, total, os.getpid()
+        self.count = mp.get_context("fork").Value("i", 0)
+        self.reported = 0
+
+    def tick(self) -> None:
+        with self.count.get_lock():
+            self.count.value += 1
+        if os.getpid() == self.owner:
+            self.report()
+
+    def report(self) -> None:
+        done = min(self.count.value, self.total)
+        if done != self.reported:
+            self.reported = done
+            self.progress(done, self.total)
+
+    def wait(self, futures: Sequence[Future]) -> None:
+        """Report the workers' rows until every future is done (or one raised)."""
+        while True:
+            finished, pending = wait(futures, timeout=POLL_S, return_when=FIRST_EXCEPTION)
+            self.report()
+            if not pending or any(f.exception() is not None for f in finished):
+                return
+
+
+_ACTIVE: RowCounter | None = None
+
+
+@contextlib.contextmanager
+def solving_rows(progress: Callable[[int, int], None] | None, total: int) -> Iterator[RowCounter | None]:
+    """While a polar of ``total`` rows is solved: report ``progress(0, total)`` now, then one call per
+    :func:`row_done` (from this process or forked workers, see :meth:`RowCounter.wait`), and the total
+    at the end. Yields the counter (None without ``progress``)."""
+    global _ACTIVE
+    if progress is None:
+        yield None
+        return
+    counter, before = RowCounter(progress, total), _ACTIVE
+    progress(0, total)
+    _ACTIVE = counter
+    try:
+        yield counter
+    finally:
+        _ACTIVE = before
+    counter.count.value = total
+    counter.report()
+
+
+def row_done() -> None:
+    """One TWS row of the polar being solved is done (a no-op when nothing listens)."""
+    if _ACTIVE is not None:
+        _ACTIVE.tick()
