@@ -70,3 +70,41 @@ def test_save_png_writes_what_savefig_draws(tmp_path):
     rgba = np.asarray(theirs)
     assert (rgba[..., 3] == 255).all()
     assert np.array_equal(np.asarray(ours), rgba[..., :3])
+
+
+def _skipped_table():
+    """Three sets on TWA 90/110 x TWS 4/6/8, as a default solve leaves them (vpp.solve.set_choice skips a
+    set at a point where it lost by a wide margin at the TWS before): U wins at 90, S at 110, and F, a
+    reaching sail solved everywhere, is second everywhere except at 8 kn / 110 deg, where it wins. At
+    6 kn U is skipped at 110 and S at 90."""
+    speed = {"U": {90: 6.0, 110: 5.0}, "S": {90: 5.0, 110: 6.0}, "F": {90: 5.5, 110: 5.8}}
+    rows = []
+    for tws in (4.0, 6.0, 8.0):
+        for s, by_twa in speed.items():
+            for twa, v in by_twa.items():
+                if tws == 6.0 and (s, twa) in (("U", 110), ("S", 90)):
+                    continue  # skipped: no all_sets row
+                v = 6.3 if (s, tws, twa) == ("F", 8.0, 110) else v
+                rows.append(dict(tws_kn=tws, twa_deg=float(twa), point="grid", sail_set=s, boat_speed_kn=v + tws / 10,
+                                 status="ok"))
+    return pd.DataFrame(rows)
+
+
+def test_skipped_sets_leave_no_hole_and_no_false_winner():
+    sets = ["U", "S", "F"]
+    x, y, which = crossover_grid(_skipped_table(), sets, n_twa=41, n_tws=41)
+    assert np.all(which >= 0)  # every cell near solved points has a set: no "no solved points" hole
+    # at every grid point the drawn set is the fastest one solved there
+    for tws, twa, want in ((4, 90, "U"), (4, 110, "S"), (6, 90, "U"), (6, 110, "S"), (8, 90, "U"), (8, 110, "F")):
+        assert which[np.argmin(abs(y - tws)), np.argmin(abs(x - twa))] == sets.index(want), (tws, twa)
+    # F wins no point below 8 kn: it is drawn nowhere below 6 kn, where it is never a corner's winner
+    assert not np.any(which[y < 6.0 - 1e-9] == sets.index("F"))
+    # and between 6 and 8 kn it appears only towards its win at 8 kn / 110 deg
+    f = which == sets.index("F")
+    assert f.any() and np.all(x[np.nonzero(f)[1]] > 100.0)
+
+
+def test_crossover_keeps_the_interpolated_crossing_where_every_set_was_solved():
+    """With no set skipped, the regions are those of the interpolated speeds (as before)."""
+    x, y, which = crossover_grid(_sets_table(), ["A", "B"], n_twa=121, n_tws=5)
+    assert np.all(which[:, x < 89.9] == 0) and np.all(which[:, x > 90.1] == 1)

@@ -6,9 +6,10 @@
   shape-preserving cubic (PCHIP, no overshoot between points) through the solved grid, beat and
   run points, the solved points marked by sail set, the optimum beat and run joined across TWS,
   each curve labelled with its TWS, and the TWS legend beside the axes;
-* the sail crossover chart: the fastest sail set over TWA x TWS as coloured regions, each set's
-  speed interpolated linearly between the solved grid points, with the beat and run angles drawn
-  over it and the solved points dotted.
+* the sail crossover chart: the fastest sail set over TWA x TWS as coloured regions, from the solved
+  points only (:func:`crossover_grid`: each set's speed interpolated linearly between the grid points
+  where it was solved, a set skipped as a clear loser never drawn as a hole or as a winner), with the
+  beat and run angles drawn over it and the solved points dotted.
 
 The drawing reads the columns of :data:`PLOT_COLUMNS` as numpy arrays (:func:`plot_columns`), not
 DataFrames, so a process that only draws needs no pandas (:mod:`vpp.io.plot_process`).
@@ -146,15 +147,25 @@ def _draw_polar(ax, table: dict, sets, colors) -> None:
     speed_axis(ax, vmax)
 
 
-def crossover_grid(all_sets, sets, n_twa: int = 141, n_tws: int = 121):
-    """The fastest sail set over a fine TWA x TWS mesh from each set's solved grid points.
+def _nearest(axis: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Index of the nearest value of the increasing ``axis`` to each of ``x``."""
+    k = np.clip(np.searchsorted(axis, x), 1, axis.size - 1)
+    return np.where(x - axis[k - 1] <= axis[k] - x, k - 1, k)
 
-    ``all_sets`` is a polar's ``all_sets`` (a DataFrame, or a mapping of its columns). Each set's boat
-    speed is interpolated linearly on its (TWS, TWA) grid (a failed or unsolved
-    point leaves that set out of the cells around it; by default a set is not solved where it lost
-    by a wide margin at the TWS before, :mod:`vpp.solve.set_choice`, so its region can end up to
-    one grid step short of the crossover there: ``vpp polar --every-set`` draws every set's own). Returns (twa [deg], tws [kn], index of the
-    fastest set per cell, -1 where no set is known), the mesh axes 1-D.
+
+def crossover_grid(all_sets, sets, n_twa: int = 141, n_tws: int = 121):
+    """The fastest sail set over a fine TWA x TWS mesh, from what was solved.
+
+    ``all_sets`` is a polar's ``all_sets`` (a DataFrame, or a mapping of its columns). At a solved grid
+    point the fastest set is the fastest of the sets solved there (by default a set is not solved
+    where it lost by a wide margin at the TWS before, :mod:`vpp.solve.set_choice`: a skipped set is
+    not a candidate, it lost). Between grid points, only the sets that win at a corner of the cell
+    can win inside it (a set slower at all four corners is slower everywhere in between, for a
+    bilinear interpolant), and a set's speed is interpolated bilinearly where it was solved at all
+    four corners. Where the winner of the nearest grid point was not (it was skipped or failed at a
+    corner), that winner is drawn: never a hole, never a set where it was not solved. Returns
+    (twa [deg], tws [kn], index of the fastest set per cell, -1 where no set was solved near), the
+    mesh axes 1-D.
     """
     cols = plot_columns(all_sets)
     grid = cols["point"] == "grid"
@@ -163,19 +174,28 @@ def crossover_grid(all_sets, sets, n_twa: int = 141, n_tws: int = 121):
     twa = np.unique(cols["twa_deg"][grid].astype(float))
     x = np.linspace(twa[0], twa[-1], n_twa)
     y = np.linspace(tws[0], tws[-1], n_tws)
-    best = np.full((n_tws, n_twa), -np.inf)
     which = np.full((n_tws, n_twa), -1)
     if tws.size < 2 or twa.size < 2:
         return x, y, which
     yy, xx = np.meshgrid(y, x, indexing="ij")
+    solved = np.full((len(sets), tws.size, twa.size), np.nan)  # speed of each set at each grid point
     for k, s in enumerate(sets):
         g = _rows(a, a["sail_set"] == s)
-        table = np.full((tws.size, twa.size), np.nan)
-        table[np.searchsorted(tws, g["tws_kn"].astype(float)), np.searchsorted(twa, g["twa_deg"].astype(float))] = \
+        solved[k, np.searchsorted(tws, g["tws_kn"].astype(float)), np.searchsorted(twa, g["twa_deg"].astype(float))] = \
             g["boat_speed_kn"].astype(float)
-        v = bilinear(tws, twa, table, yy, xx)
-        faster = np.isfinite(v) & (v > best)
-        best[faster], which[faster] = v[faster], k
+    known = np.isfinite(solved).any(axis=0)
+    winner = np.where(known, np.argmax(np.where(np.isfinite(solved), solved, -np.inf), axis=0), -1)
+    i, j = np.clip(np.searchsorted(tws, y, "right") - 1, 0, tws.size - 2), \
+        np.clip(np.searchsorted(twa, x, "right") - 1, 0, twa.size - 2)
+    corners = [winner[np.ix_(i + di, j + dj)] for di in (0, 1) for dj in (0, 1)]
+    v = np.array([bilinear(tws, twa, solved[k], yy, xx) for k in range(len(sets))])
+    for k in range(len(sets)):
+        v[k][~np.any([c == k for c in corners], axis=0)] = np.nan  # not a corner's winner: cannot win here
+    inside = np.isfinite(v).any(axis=0)
+    best = np.where(inside, np.argmax(np.where(np.isfinite(v), v, -np.inf), axis=0), -1)
+    near = winner[np.ix_(_nearest(tws, y), _nearest(twa, x))]
+    near_ok = np.take_along_axis(np.isfinite(v), np.maximum(near, 0)[None], axis=0)[0] & (near >= 0)
+    which = np.where(near_ok | (near < 0), best, near)
     return x, y, which
 
 
@@ -199,7 +219,7 @@ def _draw_sail_chart(ax, table: dict, all_sets: dict, sets) -> None:
     ax.set_ylim(y[0], y[-1])
     ax.set_xlabel("TWA [deg]")
     ax.set_ylabel("TWS [kn]")
-    ax.set_title("sail crossover: fastest sail set (interpolated between solved points)", fontsize=10)
+    ax.set_title("sail crossover: fastest solved sail set (interpolated between solved points)", fontsize=10)
     handles = [Patch(color=SET_COLORS[k % len(SET_COLORS)], label=s) for k, s in enumerate(sets)]
     handles.append(Patch(facecolor="w", edgecolor="0.6", label="no solved points"))
     handles += ax.get_legend_handles_labels()[0]
