@@ -116,7 +116,8 @@ class RowCounter:
 
     def __init__(self, progress: Callable[[int, int], None], total: int):
         self.progress, self.total, self.owner = progress, total, os.getpid()
-        self.count = mp.get_context("fork").Value("i", 0)
+        fork = "fork" in mp.get_all_start_methods()  # the sweep's workers are forked where they can be
+        self.count = (mp.get_context("fork") if fork else mp.get_context()).Value("i", 0)
         self.reported = 0
 
     def tick(self) -> None:
