@@ -154,12 +154,20 @@ def test_failed_point_is_interpolated_in_navigation_exports_and_blank_in_csv_gri
     assert np.isnan(back.speed_kn[list(back.twa_deg).index(90.0), back.tws_index(10.0)])
 
 
-def test_qtvlm_refuses_a_tws_with_no_solved_point(tmp_path):
+def test_a_tws_with_no_solved_point_is_left_out_of_every_navigation_table(tmp_path):
     df = synthetic_polar()
     dead = df["tws_kn"] == 10.0
     df.loc[dead, "status"] = "max_iter"
     df.loc[dead, ["boat_speed_kn", "vmg_kn"]] = np.nan
-    with pytest.raises(PolarFormatError, match="TWS 10/TWA 30"):
+    for fmt in ("expedition", "opencpn", "qtvlm"):
+        back = read_exported_polar(export_polar(df, fmt, tmp_path / fmt), fmt)
+        assert list(back.tws_kn) == [6.0, 8.0, 12.0, 14.0, 16.0, 20.0], fmt
+        if fmt != "expedition":
+            assert np.all(np.isfinite(back.speed_kn)), fmt
+    assert "! TWS 10: no solved point, left out" in (tmp_path / "expedition").read_text()
+    assert "TWS 10 kn left out (no solved point)" in export.cell_sources_text(df, "opencpn")
+    df["status"] = "max_iter"
+    with pytest.raises(PolarFormatError, match="no TWS of this polar has a solved point"):
         export_polar(df, "qtvlm", tmp_path / "o.pol")
     assert not (tmp_path / "o.pol").exists()
 

@@ -40,7 +40,9 @@ cells, per TWS (one column), from the solved points of that TWS: the grid points
         and it equals the solved run VMG where the run is the last solved point; solving TWA 180
         replaces it by solved values.
 
-A TWS with no solved point at all keeps its column blank (NaN): nothing is invented for it.
+A TWS with no solved point at all is left out of the table (its column, or its Expedition line), and
+the summary names it: nothing is invented for it, and a router interpolates across it between the
+neighbouring TWS as it does between any two columns.
 """
 
 from __future__ import annotations
@@ -49,7 +51,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vpp.io.polar_table import PolarGrid
+from vpp.io.polar_table import PolarFormatError, PolarGrid
 from vpp.util.pchip import interval, pchip_slopes
 
 #: smallest TWA of the 5 deg rows [deg]
@@ -62,11 +64,12 @@ SOURCES = ("solved", "interpolated", "pinching", "held")
 
 @dataclass(frozen=True)
 class CompleteGrid:
-    """A complete table: ``grid`` (every cell filled where its TWS has a solved point) and
-    ``source`` [TWA x TWS], one of :data:`SOURCES` per cell ("" where the TWS has no solved point)."""
+    """A complete table: ``grid`` (every cell filled), ``source`` [TWA x TWS], one of :data:`SOURCES` per
+    cell, and the TWS [kn] left out because no point of theirs was solved (``dropped_tws``)."""
 
     grid: PolarGrid
     source: np.ndarray
+    dropped_tws: tuple[float, ...] = ()
 
     def counts(self) -> dict[str, int]:
         """Number of cells of each source."""
@@ -77,7 +80,9 @@ class CompleteGrid:
         c = self.counts()
         return (f"{c['solved']} of {self.source.size} cells solved, {c['interpolated']} interpolated along the "
                 f"solved curve, {c['pinching']} below the smallest solved angle (VMG falling to 0 at 0 deg), "
-                f"{c['held']} beyond the largest (its VMG held to 180 deg)")
+                f"{c['held']} beyond the largest (its VMG held to 180 deg)"
+                + (f"; TWS {', '.join(f'{t:g}' for t in self.dropped_tws)} kn left out (no solved point)"
+                   if self.dropped_tws else ""))
 
 
 def _nodes(grid: PolarGrid, j: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -157,9 +162,12 @@ def complete_grid(grid: PolarGrid, angle_decimals: int = 0, step: float = TWA_ST
     source = np.full(speed.shape, "", dtype=object)
     for j in range(grid.tws_kn.size):
         speed[:, j], source[:, j] = column_speeds(grid, j, twa)
-    full = PolarGrid(grid.tws_kn, twa, speed, grid.beat_angle_deg, grid.beat_vmg_kn, grid.run_angle_deg,
-                     grid.run_vmg_kn)
-    return CompleteGrid(full, source)
+    keep = np.isfinite(speed).any(axis=0)
+    if not keep.any():
+        raise PolarFormatError("no TWS of this polar has a solved point: there is nothing to export")
+    full = PolarGrid(grid.tws_kn[keep], twa, speed[:, keep], grid.beat_angle_deg[keep], grid.beat_vmg_kn[keep],
+                     grid.run_angle_deg[keep], grid.run_vmg_kn[keep])
+    return CompleteGrid(full, source[:, keep], tuple(float(t) for t in grid.tws_kn[~keep]))
 
 
 def sources_csv_text(table: CompleteGrid) -> str:

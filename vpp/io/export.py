@@ -53,7 +53,7 @@ TWA up to 180 deg can be sailed. Each file says where its cells came from (below
     TAB-separated, first cell ``TWA\TWS``, LF endings, opened by a ``0`` row of zeros (qtVlm manual;
     VLM polar notes). Its reader interpolates linearly between rows, takes a blank cell as 0.0 kn,
     and finds the VMG optimum itself from the grid, so every cell is written; a TWS with no solved
-    point at all is refused, with its cells named. The format has no comments: the cells' sources
+    point at all is left out (as in every navigation format; the summary names it). The format has no comments: the cells' sources
     are only in :func:`cell_sources_text`.
 ``csv-grid``
     The solved data, not a navigation table: a plain comma-separated grid of the solved grid
@@ -185,11 +185,16 @@ def write_expedition(grid: PolarGrid, decimals: int = 2, title: str = "") -> str
         beat = (_angle(grid.beat_angle_deg[j]), bs[j]) if np.isfinite(bs[j]) else None
         run = (_angle(grid.run_angle_deg[j]), rs[j]) if np.isfinite(rs[j]) else None
         speed, source = column_speeds(grid, j, angles)
+        if not np.isfinite(speed).any():
+            notes.append(f"TWS {tws:g}: no solved point, left out")
+            continue
         line, _, closed = target_line(list(zip(angles, speed)), beat, run)
         used = {a for a, _ in line}
         notes += _line_notes(tws, [a for a in angles if a in used], [s for a, s in zip(angles, source) if a in used])
         rows.append((tws, line, 0, closed))
     notes = ["cells not solved, by source (vpp.io.complete_table): " + ", ".join(SOURCES[1:])] + notes if notes else []
+    if not rows:
+        raise PolarFormatError("no TWS of this polar has a solved point: there is nothing to export")
     return _expedition_text(head, rows, decimals, notes)
 
 
@@ -234,14 +239,6 @@ def read_expedition(text: str) -> PolarGrid:
 
 
 # ---------------------------------------------------------------------------- grid formats
-def _refuse_missing(grid: PolarGrid, fmt: str) -> None:
-    if not np.all(np.isfinite(grid.speed_kn)):
-        i, j = np.nonzero(~np.isfinite(grid.speed_kn))
-        cells = ", ".join(f"TWS {grid.tws_kn[b]:g}/TWA {grid.twa_deg[a]:g}" for a, b in zip(i, j))
-        raise PolarFormatError(f"the {fmt} format reads a blank cell as 0 kn, and a TWS with no solved "
-                               f"point leaves its column blank; unsolved: {cells}")
-
-
 def _grid_text(tws, rows: dict[float, dict[int, float]], decimals: int, sep: str, corner: str,
                zero: str = "0.0") -> str:
     """Rows {TWA: {TWS index: value}} as a grid; a missing index is a blank cell."""
@@ -298,7 +295,7 @@ def _complete_rows(grid: PolarGrid, step: float = TWA_STEP) -> tuple[dict[float,
     """Rows {TWA: {TWS index: speed}} of the complete table at whole degrees, opened by a 0 deg row of 0."""
     table = complete_grid(grid, angle_decimals=0, step=step)
     rows = _grid_rows(table.grid)
-    rows[0.0] = dict.fromkeys(range(grid.tws_kn.size), 0.0)
+    rows[0.0] = dict.fromkeys(range(table.grid.tws_kn.size), 0.0)
     return rows, table
 
 
@@ -309,7 +306,7 @@ def write_opencpn(grid: PolarGrid, decimals: int = 2, title: str = "") -> str:
 
     rows, table = _complete_rows(grid, step=1.0)
     desc = f"vpp {__version__} polar{' of ' + title if title else ''}: {table.summary()}"
-    return desc.replace(";", ",") + "\n" + _grid_text(grid.tws_kn, rows, decimals, ";", "TWA\\TWS")
+    return desc.replace(";", ",") + "\n" + _grid_text(table.grid.tws_kn, rows, decimals, ";", "TWA\\TWS")
 
 
 def read_opencpn(text: str) -> PolarGrid:
@@ -323,8 +320,7 @@ def read_opencpn(text: str) -> PolarGrid:
 def write_qtvlm(grid: PolarGrid, decimals: int = 2, title: str = "") -> str:
     """qtVlm ``.pol``: the complete table at whole degrees, TAB-separated, opened by a 0 deg row of zeros."""
     rows, table = _complete_rows(grid)
-    _refuse_missing(table.grid, "qtvlm")
-    return _grid_text(grid.tws_kn, rows, decimals, "\t", "TWA\\TWS", zero="0")
+    return _grid_text(table.grid.tws_kn, rows, decimals, "\t", "TWA\\TWS", zero="0")
 
 
 def read_qtvlm(text: str) -> PolarGrid:
