@@ -97,3 +97,20 @@ def test_no_progress_callback_means_no_counter(monkeypatch):
     sweep = _fake_rows(monkeypatch, lambda: None)
     assert len(_solve(sweep, 3, 1, None)) == 3
     assert progress._ACTIVE is None
+
+
+def test_a_solve_that_raised_leaves_no_counter_for_the_next(monkeypatch):
+    import pytest
+
+    calls = []
+
+    def boom():
+        raise RuntimeError("solver crashed")
+
+    sweep = _fake_rows(monkeypatch, boom)
+    with pytest.raises(RuntimeError):
+        _solve(sweep, 3, 1, lambda d, t: calls.append(d))
+    assert calls == [0]
+    sweep = _fake_rows(monkeypatch, lambda: None)
+    _solve(sweep, 3, 1, None)  # its rows reach no one
+    assert calls == [0]

@@ -33,7 +33,7 @@ from vpp.solve.row import (
     optimum,
     record,
 )
-from vpp.util.progress import row_done, solving_rows
+from vpp.util.progress import row_done, row_progress
 from vpp.util.units import DEG, KNOT
 
 if TYPE_CHECKING:  # pandas is imported while the workers solve (``_solve_rows``), not before they start
@@ -304,28 +304,28 @@ def _solve_rows(boat, names, tws_ms, twa_rad, beat, run, waves_key, seas, model,
     pandas, which the tables need next, and calls ``while_solving``: forked before, the workers do not
     carry those modules, and the imports cost the parent's idle time instead of the command's."""
     chunks = _chunks(tws_ms)
+    rows = row_progress(progress, len(tws_ms))  # reports each TWS row solve_chain finishes (row_done)
     records: list[dict] = []
     args = (twa_rad, beat, run, waves_key, seas, model, every_set)
     if jobs > 1 and len(chunks) > 1:
         for n in names:  # build in the parent: forked workers inherit the NLPs instead of rebuilding
             _equilibrium(boat, n, waves_key, model)
-    with solving_rows(progress, len(tws_ms)) as rows:  # progress per TWS row (solve_chain's row_done)
-        if jobs <= 1 or len(chunks) == 1:
-            _prepare(while_solving)
-            for c in chunks:
-                records += solve_chain(boat, names, c, *args)
-        else:
-            ctx = mp.get_context("fork")
-            from vpp.util.procs import die_with_parent  # workers exit if this process is killed
+    if jobs <= 1 or len(chunks) == 1:
+        _prepare(while_solving)
+        for c in chunks:
+            records += solve_chain(boat, names, c, *args)
+    else:
+        ctx = mp.get_context("fork")
+        from vpp.util.procs import die_with_parent  # workers exit if this process is killed
 
-            with ProcessPoolExecutor(max_workers=min(jobs, len(chunks)), mp_context=ctx,
-                                     initializer=die_with_parent, initargs=(os.getpid(),)) as ex:
-                futs = [ex.submit(solve_chain, boat, names, c, *args) for c in chunks]
-                _prepare(while_solving)
-                if rows is not None:
-                    rows.wait(futs)
-                for f in futs:
-                    records += f.result()
+        with ProcessPoolExecutor(max_workers=min(jobs, len(chunks)), mp_context=ctx, initializer=die_with_parent,
+                                 initargs=(os.getpid(),)) as ex:
+            futs = [ex.submit(solve_chain, boat, names, c, *args) for c in chunks]
+            _prepare(while_solving)
+            rows.wait(futs)  # the workers' rows, as they finish them
+            for f in futs:
+                records += f.result()
+    rows.finish()
     order = {n: i for i, n in enumerate(names)}
     return sorted(records, key=lambda r: order[r["sail_set"]])  # stable: TWS order within each set
 

@@ -3,7 +3,7 @@
 A progress callback is called as ``progress(done, total)`` by the library (grid points of a polar,
 variants of a batch, boats of a comparison, certificates of an import); it never changes results.
 A polar reports once before it starts (``0``, so the clock and the ETA count from the start) and then
-per solved TWS row, in this process or in forked workers (:func:`solving_rows`, :func:`row_done`).
+per solved TWS row, in this process or in forked workers (:func:`row_progress`, :func:`row_done`).
 On a terminal it drives a ``tqdm`` bar (rate and ETA included); when stderr is a file or a pipe
 (CI logs, ``2> log``) it prints one line at the start, then at most one every ``interval`` seconds,
 and one at the end, e.g. ``solving: 120/600 points (20%), 0:12 elapsed, ETA 0:48``.
@@ -11,12 +11,11 @@ and one at the end, e.g. ``solving: 120/600 points (20%), 0:12 elapsed, ETA 0:48
 
 from __future__ import annotations
 
-import contextlib
 import multiprocessing as mp
 import os
 import sys
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_EXCEPTION, Future, wait
 from typing import TextIO
 
@@ -140,28 +139,39 @@ class RowCounter:
             if not pending or any(f.exception() is not None for f in finished):
                 return
 
+    def finish(self) -> None:
+        """Every row is done: report the total and stop listening to :func:`row_done`."""
+        global _ACTIVE
+        self.count.value = self.total
+        self.report()
+        if _ACTIVE is self:
+            _ACTIVE = None
+
+
+class _NoRows:
+    """The counter of a solve nobody watches."""
+
+    def wait(self, futures: Sequence[Future]) -> None:
+        return None
+
+    def finish(self) -> None:
+        return None
+
 
 _ACTIVE: RowCounter | None = None
 
 
-@contextlib.contextmanager
-def solving_rows(progress: Callable[[int, int], None] | None, total: int) -> Iterator[RowCounter | None]:
-    """While a polar of ``total`` rows is solved: report ``progress(0, total)`` now, then one call per
-    :func:`row_done` (from this process or forked workers, see :meth:`RowCounter.wait`), and the total
-    at the end. Yields the counter (None without ``progress``)."""
+def row_progress(progress: Callable[[int, int], None] | None, total: int) -> RowCounter | _NoRows:
+    """Start counting the ``total`` rows of a polar: report ``progress(0, total)`` now (the clock and the
+    ETA count from here), then one call per :func:`row_done` (from this process, or from forked workers
+    while :meth:`RowCounter.wait` polls), and the total at :meth:`RowCounter.finish`. The counter is the
+    one :func:`row_done` reaches until then (it replaces any left by a solve that raised)."""
     global _ACTIVE
-    if progress is None:
-        yield None
-        return
-    counter, before = RowCounter(progress, total), _ACTIVE
+    _ACTIVE = RowCounter(progress, total) if progress is not None else None
+    if _ACTIVE is None:
+        return _NoRows()
     progress(0, total)
-    _ACTIVE = counter
-    try:
-        yield counter
-    finally:
-        _ACTIVE = before
-    counter.count.value = total
-    counter.report()
+    return _ACTIVE
 
 
 def row_done() -> None:
