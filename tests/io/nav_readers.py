@@ -249,8 +249,8 @@ def opencpn_polar(text: str) -> OpenCPNPolar:
             s = math.nan
             tok, pos = _strtok_polar(line, pos)
             if tok is not None:
-                if tok == "0":
-                    warnings.append("0 values found in polar")
+                if tok == "0" and "0 values found in polar" not in warnings:
+                    warnings.append("0 values found in polar")  # only the first "0" is left to interpolate
                 elif tok:
                     s = _strtod(tok)
                     s = 0.0 if s < 0.05 else s

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 
 import numpy as np
@@ -233,3 +234,11 @@ def test_export_command_writes_the_cells_sources_beside_a_navigation_table(tmp_p
     assert cells.loc[180, "6"] == "solved" and cells.loc[30, "6"] == "pinching"
     r = CliRunner().invoke(main, ["export", str(src), "--format", "csv-grid", "-o", str(tmp_path / "g.csv")])
     assert r.exit_code == 0 and not (tmp_path / "g.csv.cells.csv").exists()
+
+
+def test_opencpn_port_leaves_only_the_first_bare_zero_to_interpolation():
+    """Polar::Open warns once (``warn_zeros``) and leaves that first "0" cell blank (NaN, interpolated);
+    every later "0" is read by strtod as a speed of 0, i.e. a course that cannot be sailed."""
+    p = opencpn_polar("TWA\\TWS;6;8\n40;0;5.0\n90;6.0;0\n")
+    assert math.isnan(p.orig[0][0]) and p.orig[1][1] == 0.0
+    assert p.warnings.count("0 values found in polar") == 1
