@@ -104,7 +104,7 @@ def waves_options(fn):
         click.option("--wave-dir", type=float, default=0.0, show_default=True,
                      help="Wave source relative to the true wind [deg] (0 = waves from the wind)."),
         click.option("--spreading", type=int, default=None, help="cos^2n directional spreading exponent n."),
-        click.option("--wave-model", type=click.Choice(["kvt2006", "strip_theory"]), default="kvt2006",
+        click.option("--wave-model", type=click.Choice(["kvt2006", "strip_theory", "liu_papanikolaou"]), default="kvt2006",
                      show_default=True, help="Added-resistance operator."),
         click.option("--wind-sea", is_flag=True, help="Sea grows with the wind (fetch-limited; see --fetch)."),
         click.option("--fetch", type=float, default=30e3, show_default=True, help="Fetch for --wind-sea [m]."),

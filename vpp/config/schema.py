@@ -261,7 +261,7 @@ class WavesSpec(_Strict):
     gamma: float = Field(3.3, ge=1.0, le=7.0, description="JONSWAP peak enhancement [-]")
     direction: float = Field(0.0, ge=-180, le=180, description="wave source relative to the wind source [deg]")
     spreading: int | None = Field(None, ge=1, le=20, description="cos^2n spreading exponent n")
-    model: Literal["kvt2006", "strip_theory"] = "kvt2006"
+    model: Literal["kvt2006", "strip_theory", "liu_papanikolaou"] = "kvt2006"
     wind_sea: bool = False
     fetch: float | None = Field(30e3, gt=100, le=5e6, description="fetch for wind_sea [m]; null = fully developed")
 

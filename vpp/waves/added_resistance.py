@@ -27,6 +27,7 @@ from scipy.interpolate import CubicSpline
 
 from vpp.boat import Boat
 from vpp.util.smooth import smooth_abs, smooth_clamp
+from vpp.waves.liu_papanikolaou import liu_papanikolaou_added_resistance_operator
 from vpp.waves.response import kvt2006_added_resistance_operator, strip_theory_response
 from vpp.waves.spectra import SeaState, energy_band
 
@@ -53,7 +54,8 @@ def _strip(boat, speed, heading, omega):
 
 
 #: model name -> operator(boat, speed [m/s], heading [rad], omega [rad/s]) -> R_aw/zeta_a^2 [N/m^2]
-MODELS = {"kvt2006": kvt2006_added_resistance_operator, "strip_theory": _strip}
+MODELS = {"kvt2006": kvt2006_added_resistance_operator, "strip_theory": _strip,
+          "liu_papanikolaou": liu_papanikolaou_added_resistance_operator}
 
 
 def wave_heading(twa, direction=0.0):
@@ -156,7 +158,7 @@ def precompute_added_resistance(boat: Boat, sea_state: SeaState, model: str = "k
 
     Parameters
     ----------
-    model : str       "kvt2006" or "strip_theory" (keys of :data:`MODELS`).
+    model : str       "kvt2006", "strip_theory" or "liu_papanikolaou" (keys of :data:`MODELS`).
     speeds : array    Boat speeds [m/s]; default 16 points from 0.2 m/s to Fn 0.70.
     headings : array  Wave headings [rad] in [0, pi]; default every 10 deg.
     n_omega : int     Frequency points of the spectral integral.

@@ -80,9 +80,24 @@ def _strip_warnings(boat: Boat, speeds: np.ndarray, headings: np.ndarray) -> lis
                          "beam (the radiated-energy method is not valid where the waves keep pace with the boat)")
 
 
+def _lp_warnings(boat: Boat, speeds: np.ndarray, headings: np.ndarray) -> list[str]:
+    from vpp.waves.liu_papanikolaou import LP_CHECKED
+
+    h = boat.hull
+    values = {"CB": h.volume / (h.lwl * h.bwl * h.tc), "B/T": h.bwl / h.tc, "L/B": h.lwl / h.bwl}
+    if len(speeds):
+        fn = speeds / math.sqrt(boat.conditions.g * h.lwl)
+        values["Fn"] = float(fn.min()) if fn.min() < LP_CHECKED["Fn"][0] else float(fn.max())
+    out = [f"{name} {v:.3g} is outside the {LP_CHECKED[name][0]:g}-{LP_CHECKED[name][1]:g} the Liu & Papanikolaou "
+           "2020 ship formula has been checked on here (Wigley I/III): it is extrapolated"
+           for name, v in values.items() if not LP_CHECKED[name][0] - 1e-9 <= v <= LP_CHECKED[name][1] + 1e-9]
+    return out + _heading_line(headings, 90.0, "the Liu & Papanikolaou operator is taken as 0 for waves from abaft "
+                               "the beam (its following-sea branch is not used)")
+
+
 #: model name -> checks(boat, speeds [m/s], headings [rad]) -> warning lines
 WARNINGS: dict[str, Callable[[Boat, np.ndarray, np.ndarray], list[str]]] = {
-    "kvt2006": _kvt_warnings, "strip_theory": _strip_warnings}
+    "kvt2006": _kvt_warnings, "strip_theory": _strip_warnings, "liu_papanikolaou": _lp_warnings}
 
 
 def added_resistance_warnings(boat: Boat, model: str, speeds=(), headings=()) -> list[str]:
