@@ -36,6 +36,40 @@ LAM = np.linspace(0.4, 2.5, 211)
 FNS = (0.2, 0.3, 0.4)
 
 
+def wigley_model_curve(hull: int, fn: float, model: str):
+    """R_aw/(rho g zeta^2 B^2/L) of ``model`` in head waves on LAM."""
+    boat = wigley_boat(hull)
+    g, b = boat.conditions.g, boat.hull.bwl
+    w = np.sqrt(2 * math.pi * g / (LAM * WL))
+    return MODELS[model](boat, fn * math.sqrt(g * WL), math.pi, w) / (boat.conditions.rho_water * g * b * b / WL)
+
+
+def wigley_target_lines():
+    """The issue's bar per model: peak within +-20 % and its wavelength within +-10 %, in 5 of 6 cases."""
+    models = ("strip_theory", "liu_papanikolaou")
+    out = ["### Target: Wigley I and III at Fn 0.2/0.3/0.4, peak ±20 % and wavelength ±10 % in ≥ 5 of 6", "",
+           "Each cell: peak ratio / wavelength ratio against Table 8 (✓ inside the bar). KVT 2006 is not applicable "
+           "(the Wigleys are far outside its DSYHS data).", "",
+           "| hull | Fn | measured peak @ λ/L | " + " | ".join(models) + " |", "|---|---|---|" + "---|" * len(models)]
+    met = dict.fromkeys(models, 0)
+    for hull in (1, 3):
+        for fn in FNS:
+            mp, ml = measured_peak(hull, fn)
+            cells = []
+            for m in models:
+                s = wigley_model_curve(hull, fn, m)
+                i = int(np.argmax(s))
+                pr, lr = float(s[i]) / mp, float(LAM[i]) / ml
+                ok = abs(pr - 1) <= 0.20 and abs(lr - 1) <= 0.10
+                met[m] += ok
+                cells.append(f"{pr:.2f} / {lr:.2f}{' ✓' if ok else ''}")
+            lines_ = f"| {'I' if hull == 1 else 'III'} | {fn} | {mp:.1f} @ {ml:.2f} | " + " | ".join(cells) + " |"
+            out.append(lines_)
+    out += ["", "Cases inside the bar: " + ", ".join(f"{m} {met[m]} of 6" for m in models)
+            + " (target ≥ 5: " + ("met" if max(met.values()) >= 5 else "missed") + ").", ""]
+    return out
+
+
 def wigley_curves(hull: int, fn: float):
     """(sigma_aw total, sigma reflection, |heave|, pitch in the report's normalisation) on LAM."""
     boat = wigley_boat(hull)
@@ -73,8 +107,8 @@ def yd41_table(boat):
     rows = []
     for hs in (0.5, 1.0, 1.5, 2.0, 2.5, 3.0):
         sea = SeaState(hs, 1.0, "ittc-1")
-        r = [float(mean_added_resistance(boat, sea, v, math.pi, m)) for m in ("kvt2006", "strip_theory")]
-        rows.append((hs, sea.tp, *r, r[0] / rcalm, r[1] / rcalm))
+        r = [float(mean_added_resistance(boat, sea, v, math.pi, m)) for m in MODELS]
+        rows.append((hs, sea.tp, *r, *(x / rcalm for x in r)))
     return rcalm, rows
 
 
@@ -175,6 +209,46 @@ def radiation_lines():
     return out + [""]
 
 
+def _stf_pitch(boat, u, we):
+    """Salvesen-Tuck-Faltinsen (1970) A55, B55 about LCB from the zero-speed sectional sums [SI]."""
+    from vpp.waves.response import sectional_heave_coefficients
+
+    sec, m, n = sectional_heave_coefficients(boat.hull, [we], rho=RHO, g=boat.conditions.g)
+    xi = boat.hull.lcb_fpp - sec.x
+    a33, b33 = np.trapezoid(m[:, 0], sec.x), np.trapezoid(n[:, 0], sec.x)
+    a55, b55 = np.trapezoid(xi**2 * m[:, 0], sec.x), np.trapezoid(xi**2 * n[:, 0], sec.x)
+    return a55 + (u / we) ** 2 * a33, b55 + (u / we) ** 2 * b33
+
+
+def radiation_target_lines():
+    """The issue's bar: pitch added inertia and damping at the resonance within +-15 % of Table 3-III."""
+    boat = wigley_boat(3)
+    g = boat.conditions.g
+    s, r = math.sqrt(g / WL), RHO * boat.hull.volume * WL**2
+    out = ["### Target: pitch added inertia and damping at the resonance within ±15 % of Journée's forward-speed tests",
+           "", "Wigley III, ω_e√(L/g) 3.9 (the pitch resonance of Table 8 at Fn 0.2-0.4). Ratios ours/measured. "
+           "'relative-motion' is the package's strip theory (Gerritsma–Beukelman 1967 form, "
+           "`heave_pitch_radiation_coefficients`); 'STF 1970' the Salvesen–Tuck–Faltinsen speed terms on the same "
+           "zero-speed 2-D coefficients (A55 = A55⁰ + U²/ω_e² A33⁰, B55 = B55⁰ + U²/ω_e² B33⁰, no transom).", "",
+           "| Fn | a55 meas | relative-motion | STF 1970 | b55 meas | relative-motion | STF 1970 | within ±15 % |",
+           "|---|---|---|---|---|---|---|---|"]
+    n_ok = 0
+    for fn in FNS:
+        w5, a5, b5 = forced_oscillation(fn, 5)
+        am, bm = float(np.interp(3.9, w5, a5)), float(np.interp(3.9, w5, b5))
+        u, we = fn * math.sqrt(g * WL), 3.9 * s
+        c = heave_pitch_radiation_coefficients(boat, u, we)
+        ra, rb = float(c["a55"]) / r / am, float(c["b55"]) / (r * s) / bm
+        sa, sb = _stf_pitch(boat, u, we)
+        sa, sb = sa / r / am, sb / (r * s) / bm
+        ok = [abs(x - 1) <= 0.15 for x in (ra, rb, sa, sb)]
+        n_ok += all(ok[:2]) or all(ok[2:])
+        out.append(f"| {fn} | {am:.4f} | {ra:.2f} | {sa:.2f} | {bm:.3f} | {rb:.2f} | {sb:.2f} | "
+                   f"{'yes' if all(ok[:2]) or all(ok[2:]) else 'no'} |")
+    out += ["", f"Target: {'met' if n_ok == len(FNS) else 'missed'} ({n_ok} of {len(FNS)} speeds with both inside).", ""]
+    return out
+
+
 def attempt_lines():
     """The candidate causes of the early pitch resonance, one at a time (benchmarks/waves_pitch.py)."""
     from benchmarks.waves_pitch import CASES, attempt_rows, measured_motion_rows
@@ -232,7 +306,7 @@ def kvt_lines():
            "strip theory (itself within the bar only on Wigley I at Fn 0.2, above). Hulls: Sysser 1's form at "
            "LWL 10 m, kyy 0.25 LWL, regular head waves, R_aw/(ρgζ²B²/L).", "",
            "| hull | L/B | B/T | L/∇^⅓ | Fn | KVT peak @ λ/L | strip peak @ λ/L | strip/KVT peak | at λ/L 0.75 KVT / strip "
-           "| at λ/L 2 KVT / strip |", "|---|---|---|---|---|---|---|---|---|---|"]
+           "| at λ/L 2 KVT / strip | Liu–Papanikolaou peak @ λ/L |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, lb, bt in DSYHS_LIKE:
         boat = dsyhs_like_boat(lb, bt)
         h, g = boat.hull, boat.conditions.g
@@ -242,12 +316,58 @@ def kvt_lines():
             u = fn * math.sqrt(g * h.lwl)
             kvt = kvt2006_added_resistance_operator(boat, u, math.pi, w) / scale
             st = strip_theory_response(boat, u, math.pi, w).added_resistance / scale
-            i, j = int(np.argmax(kvt)), int(np.argmax(st))
+            lp = MODELS["liu_papanikolaou"](boat, u, math.pi, w) / scale
+            i, j, q = int(np.argmax(kvt)), int(np.argmax(st)), int(np.argmax(lp))
             at = [float(np.interp(x, lam, c)) for x in (0.75, 2.0) for c in (kvt, st)]
             out.append(f"| {name} | {lb:.2f} | {bt:.2f} | {h.lwl / h.volume ** (1 / 3):.2f} | {fn} | {kvt[i]:.1f} @ "
                        f"{lam[i]:.2f} | {st[j]:.1f} @ {lam[j]:.2f} | {st[j] / kvt[i]:.2f} | {at[0]:.1f} / {at[1]:.1f} "
-                       f"| {at[2]:.1f} / {at[3]:.1f} |")
+                       f"| {at[2]:.1f} / {at[3]:.1f} | {lp[q]:.1f} @ {lam[q]:.2f} |")
     return out + [""]
+
+
+def growth_lines():
+    """Hs growth per model: one-parameter ITTC seas Hs 1.1 -> 2.9 m, head seas, Fn 0.35."""
+    from vpp.waves.growth import hs_growth
+
+    out = ["### Growth with Hs, per model (one-parameter ITTC seas, head seas, Fn 0.35)", "",
+           "`vpp.waves.growth.hs_growth`: mean added resistance at Hs 1.1 and 2.9 m (Tp 5.2 and 8.5 s, set by Hs), "
+           "its growth, and the narrow-band estimate of that growth: S(ω_peak; 2.9)/S(ω_peak; 1.1) at the "
+           "frequency where the model's operator peaks. A fixed-shape sea (two-parameter, same Tp) grows "
+           "exactly (2.9/1.1)² = 6.95 for every model (tests/waves/test_growth.py).", "",
+           "| boat | model | λ/L at the operator peak | R_aw Hs 1.1 m N | R_aw Hs 2.9 m N | growth | narrow-band estimate |",
+           "|---|---|---|---|---|---|---|"]
+    lo, hi = SeaState(1.1, 1.0, "ittc-1"), SeaState(2.9, 1.0, "ittc-1")
+    for name, boat in (("Sysser 1 form, LWL 10 m", dsyhs_like_boat(3.15, 3.99)), ("YD-41", _boat())):
+        u = 0.35 * math.sqrt(boat.conditions.g * boat.hull.lwl)
+        for m in MODELS:
+            gr = hs_growth(boat, m, u, math.pi, lo, hi)
+            lam = 2 * math.pi * boat.conditions.g / (gr.omega_peak**2 * boat.hull.lwl)
+            out.append(f"| {name} | {m} | {lam:.2f} | {gr.r_low:.0f} | {gr.r_high:.0f} | {gr.growth:.2f} "
+                       f"| {gr.density_ratio:.2f} |")
+    return out + [""]
+
+
+def wind_sea_lines(boat):
+    """YD-41 at 6 kn, head seas, in the fetch-limited wind sea of each TWS (vpp.waves.spectra.sea_state_for_wind)."""
+    from vpp.waves.spectra import sea_state_for_wind
+
+    out = ["### YD-41 at 6 kn, head seas, in the wind sea of each TWS (fetch 30 km, JONSWAP 3.3)", "",
+           "| TWS kn | Hs m | Tp s | " + " | ".join(f"R_aw {m} N" for m in MODELS) + " |",
+           "|---|---|---|" + "---|" * len(MODELS)]
+    for tws in (8, 12, 16, 20, 25):
+        sea = sea_state_for_wind(tws * KNOT)
+        r = [float(mean_added_resistance(boat, sea, 6 * KNOT, math.pi, m)) for m in MODELS]
+        out.append(f"| {tws} | {sea.hs:.2f} | {sea.tp:.2f} | " + " | ".join(f"{x:.0f}" for x in r) + " |")
+    return out + [""]
+
+
+def s175_lines():
+    return ["### Target: S-175 mean |error| ≤ 25 % over λ/L 0.5–2.0", "",
+            "Not measured: no S-175 added-resistance measurement (Fujii & Takahashi 1975, Nakamura & Naito 1977, "
+            "ITTC 1987 comparative study) could be found as numbers with the search tool, so none is in `vpp/data` "
+            "and the target is **missed (not measurable)**. Neither could the Delft-series yacht tests in waves "
+            "(Gerritsma, Keuning & Onnink; Keuning et al. 1996; the data behind KVT 2006): only title pages are "
+            "reachable.", ""]
 
 
 def report() -> str:
@@ -265,13 +385,18 @@ def report() -> str:
                      f"| {ol / ml:.2f} | {ms:.1f} | {os_:.2f} | {ra:.2f} | {hv:.2f} / {hm:.2f} |")
     plot(OUT / "waves_wigley.png")
     lines += ["", "![Wigley validation](accuracy/waves_wigley.png)", ""]
-    lines += radiation_lines() + attempt_lines() + kvt_lines()
+    lines += wigley_target_lines() + radiation_target_lines() + s175_lines()
+    lines += radiation_lines() + attempt_lines() + kvt_lines() + growth_lines()
     boat = _boat()
     rcalm, rows = yd41_table(boat)
     lines += ["### YD-41 at 6 kn, head seas, one-parameter (ITTC) Pierson–Moskowitz seas", "",
               f"Upright calm-water resistance at 6 kn {rcalm:.0f} N (the model at the time of the run).", "",
-              "| Hs m | Tp s | R_aw KVT N | R_aw strip N | share KVT | share strip |", "|---|---|---|---|---|---|"]
-    lines += [f"| {hs:.1f} | {tp:.2f} | {a:.0f} | {b:.0f} | {sa:.0%} | {sb:.0%} |" for hs, tp, a, b, sa, sb in rows]
+              "| Hs m | Tp s | " + " | ".join(f"R_aw {m} N" for m in MODELS) + " | "
+              + " | ".join(f"share {m}" for m in MODELS) + " |", "|---|---|" + "---|" * (2 * len(MODELS))]
+    k = len(MODELS)
+    lines += [f"| {r[0]:.1f} | {r[1]:.2f} | " + " | ".join(f"{x:.0f}" for x in r[2:2 + k]) + " | "
+              + " | ".join(f"{x:.0%}" for x in r[2 + k:]) + " |" for r in rows]
+    lines += [""] + wind_sea_lines(boat)
     lines += ["", "### YD-41 at 6 kn by wave heading (JONSWAP Hs 1 m, Tp 4.5 s), N", "",
               "| heading deg (180 head) | " + " | ".join(MODELS) + " |", "|---|" + "---|" * len(MODELS)]
     lines += [f"| {d} | " + " | ".join(f"{x:.0f}" for x in vals) + " |" for d, *vals in heading_table(boat)]

@@ -91,9 +91,11 @@ def test_models_agree_in_trend_and_report_difference():
     for v, a, b, d in zip(speeds, kvt, strip, diff):
         print(f"  {v:4.2f} {a:7.1f} {b:7.1f} {d:+6.1%}")
     assert np.corrcoef(kvt, strip)[0, 1] > 0.8  # same trend with speed
-    # same order of magnitude: this is the evidence for the rho g LWL normalisation of the regression
-    # (a B^2/L normalisation would make KVT ~ (L/B)^2 = 14 times smaller)
-    assert np.all(np.abs(np.log(strip / kvt)) < math.log(2.0))
+    # the evidence for the rho g LWL normalisation of the regression: with it the two independent models
+    # differ by +15.5 to +19.5 % over these speeds; a B^2/L normalisation would make KVT (L/B)^2 smaller
+    ratio_bb = (BOAT.hull.lwl / BOAT.hull.bwl) ** 2
+    assert ratio_bb > 10.0
+    assert np.all((diff > 0.15) & (diff < 0.20))
 
 
 def test_spreading_lowers_head_sea_and_raises_beam_sea_resistance():

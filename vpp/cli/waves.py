@@ -11,8 +11,11 @@ from vpp.errors import InputError
 @click.command()
 @click.argument("boat_file", type=click.Path(dir_okay=False))
 @click.option("--speed", required=True, type=float, help="Boat speed [kn].")
-@click.option("--hs", required=True, type=float, help="Significant wave height [m].")
-@click.option("--tp", required=True, type=float, help="Peak period [s].")
+@click.option("--hs", default=None, type=float, help="Significant wave height [m] (with --tp).")
+@click.option("--tp", default=None, type=float, help="Peak period [s] (with --hs).")
+@click.option("--tws", default=None, type=float,
+              help="Instead of --hs/--tp: the fetch-limited wind sea of this true wind speed [kn].")
+@click.option("--fetch", default=30.0, show_default=True, type=float, help="Fetch for --tws [km].")
 @click.option("--heading", default=180.0, show_default=True, type=float,
               help="Wave heading relative to the track [deg] (180 = head seas, 0 = following).")
 @click.option("--spectrum", default="jonswap", show_default=True,
@@ -23,24 +26,30 @@ from vpp.errors import InputError
 @click.option("--table", "table_path", default=None, type=click.Path(dir_okay=False),
               help="Write the RAO table as CSV.")
 @reporting_errors
-def waves(boat_file, speed, hs, tp, heading, spectrum, gamma, plot_path, table_path):
-    """Motions and added resistance of BOAT_FILE in one sea state."""
+def waves(boat_file, speed, hs, tp, tws, fetch, heading, spectrum, gamma, plot_path, table_path):
+    """Motions and added resistance of BOAT_FILE in one sea state (--hs/--tp, or the wind sea of --tws)."""
     from vpp.config import load_boat
     from vpp.io.atomic import atomic_write_text
     from vpp.util.units import DEG, KNOT
     from vpp.waves.breakdown import plot_waves, waves_report, waves_warnings
-    from vpp.waves.spectra import SeaState
+    from vpp.waves.spectra import SeaState, sea_state_for_wind
 
-    for name, v, lo, hi, unit in (("--speed", speed, 0.2, 40, "kn"), ("--hs", hs, 0, 15, "m"),
-                                  ("--tp", tp, 0.5, 30, "s"), ("--heading", heading, 0, 180, "deg"),
-                                  ("--gamma", gamma, 1, 7, "")):
+    if tws is not None and (hs is not None or tp is not None):
+        raise InputError("--tws gives the sea state itself: give either --hs and --tp, or --tws, not both")
+    if tws is None and (hs is None or tp is None):
+        raise InputError("the sea state is missing: give --hs and --tp, or --tws (the wind sea of that wind)")
+    checks = [("--speed", speed, 0.2, 40, "kn"), ("--heading", heading, 0, 180, "deg"), ("--gamma", gamma, 1, 7, "")]
+    checks += ([("--tws", tws, 0, 60, "kn"), ("--fetch", fetch, 0.1, 5000, "km")] if tws is not None
+               else [("--hs", hs, 0, 15, "m"), ("--tp", tp, 0.5, 30, "s")])
+    for name, v, lo, hi, unit in checks:
         if not lo <= v <= hi:
             raise InputError(f"{name} = {v:g} {unit}: must be between {lo:g} and {hi:g} {unit}".rstrip())
     for option, path in (("--table", table_path), ("--plot", plot_path)):
         if path:
             check_output_file(path, option)
     boat = load_boat(boat_file)
-    sea = SeaState(hs, tp, spectrum, gamma)
+    sea = (sea_state_for_wind(tws * KNOT, fetch * 1e3, spectrum, gamma) if tws is not None
+           else SeaState(hs, tp, spectrum, gamma))
     rows, table = waves_report(boat, speed * KNOT, sea, heading * DEG)
     width = max(len(r[0]) for r in rows)
     for label, value, unit in rows:

@@ -1,0 +1,53 @@
+"""Cost of the YD-41 polar in waves against the calm one, both warm (compiled libraries cached, a first
+solve of each done and discarded), for each added-resistance model.
+
+Run: nice -n 10 .venv/bin/python benchmarks/waves_polar_cost.py [--repeats 2]   (prints a Markdown table;
+the machine's load average is printed beside it, as the timings depend on it)
+"""
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+import vpp  # noqa: E402
+from vpp.waves.added_resistance import MODELS  # noqa: E402
+from vpp.waves.polar_term import Waves  # noqa: E402
+from vpp.waves.spectra import SeaState  # noqa: E402
+
+SEA = SeaState(1.0, 4.5)  #: JONSWAP Hs 1 m, Tp 4.5 s, from the wind
+
+
+def timed(boat, waves, repeats: int) -> tuple[float, int]:
+    """(best wall time [s] of ``repeats`` warm solves, failed points of the last)."""
+    vpp.solve_polar(boat, waves=waves)  # warm-up: compiles or loads the cached library, builds the table
+    best, failed = float("inf"), 0
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        p = vpp.solve_polar(boat, waves=waves)
+        best = min(best, time.perf_counter() - t0)
+        failed = int((p.table["status"] != "ok").sum())
+    return best, failed
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--repeats", type=int, default=2)
+    args = ap.parse_args()
+    boat = vpp.load_boat(ROOT / "configs" / "yd41.yaml")
+    calm, calm_failed = timed(boat, None, args.repeats)
+    print(f"load average {os.getloadavg()[0]:.2f} (2 cores)\n")
+    print("| case | warm polar s | failed points | ratio to calm | target <= 1.5 |\n|---|---|---|---|---|")
+    print(f"| calm | {calm:.1f} | {calm_failed} | 1.00 | – |")
+    for model in MODELS:
+        t, failed = timed(boat, Waves(sea=SEA, model=model), args.repeats)
+        print(f"| waves, {model} | {t:.1f} | {failed} | {t / calm:.2f} | {'met' if t / calm <= 1.5 else 'missed'} |")
+    print(f"\nload average after {os.getloadavg()[0]:.2f}")
+
+
+if __name__ == "__main__":
+    main()
