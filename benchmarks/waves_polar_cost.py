@@ -22,15 +22,16 @@ from vpp.waves.spectra import SeaState  # noqa: E402
 SEA = SeaState(1.0, 4.5)  #: JONSWAP Hs 1 m, Tp 4.5 s, from the wind
 
 
-def timed(boat, waves, repeats: int) -> tuple[float, int]:
-    """(best wall time [s] of ``repeats`` warm solves, failed points of the last)."""
+def timed(boat, waves, repeats: int) -> tuple[float, str]:
+    """(best wall time [s] of ``repeats`` warm solves, "failed / no way" point counts of the last)."""
     vpp.solve_polar(boat, waves=waves)  # warm-up: compiles or loads the cached library, builds the table
-    best, failed = float("inf"), 0
+    best, failed = float("inf"), ""
     for _ in range(repeats):
         t0 = time.perf_counter()
         p = vpp.solve_polar(boat, waves=waves)
         best = min(best, time.perf_counter() - t0)
-        failed = int((p.table["status"] != "ok").sum())
+        st = p.table["status"]
+        failed = f"{int((~st.isin(['ok', 'no_way'])).sum())} / {int((st == 'no_way').sum())}"
     return best, failed
 
 
@@ -41,7 +42,7 @@ def main():
     boat = vpp.load_boat(ROOT / "configs" / "yd41.yaml")
     calm, calm_failed = timed(boat, None, args.repeats)
     print(f"load average {os.getloadavg()[0]:.2f} (2 cores)\n")
-    print("| case | warm polar s | failed points | ratio to calm | target <= 1.5 |\n|---|---|---|---|---|")
+    print("| case | warm polar s | failed / no-way points | ratio to calm | target <= 1.5 |\n|---|---|---|---|---|")
     print(f"| calm | {calm:.1f} | {calm_failed} | 1.00 | – |")
     for model in MODELS:
         t, failed = timed(boat, Waves(sea=SEA, model=model), args.repeats)

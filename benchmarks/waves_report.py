@@ -221,31 +221,33 @@ def _stf_pitch(boat, u, we):
 
 
 def radiation_target_lines():
-    """The issue's bar: pitch added inertia and damping at the resonance within +-15 % of Table 3-III."""
-    boat = wigley_boat(3)
-    g = boat.conditions.g
-    s, r = math.sqrt(g / WL), RHO * boat.hull.volume * WL**2
+    """The issue's bar: pitch added inertia and damping at the resonance within +-15 % of Tables 3-I/3-III."""
     out = ["### Target: pitch added inertia and damping at the resonance within ±15 % of Journée's forward-speed tests",
-           "", "Wigley III, ω_e√(L/g) 3.9 (the pitch resonance of Table 8 at Fn 0.2-0.4). Ratios ours/measured. "
-           "'relative-motion' is the package's strip theory (Gerritsma–Beukelman 1967 form, "
-           "`heave_pitch_radiation_coefficients`); 'STF 1970' the Salvesen–Tuck–Faltinsen speed terms on the same "
-           "zero-speed 2-D coefficients (A55 = A55⁰ + U²/ω_e² A33⁰, B55 = B55⁰ + U²/ω_e² B33⁰, no transom).", "",
-           "| Fn | a55 meas | relative-motion | STF 1970 | b55 meas | relative-motion | STF 1970 | within ±15 % |",
-           "|---|---|---|---|---|---|---|---|"]
-    n_ok = 0
-    for fn in FNS:
-        w5, a5, b5 = forced_oscillation(fn, 5)
-        am, bm = float(np.interp(3.9, w5, a5)), float(np.interp(3.9, w5, b5))
-        u, we = fn * math.sqrt(g * WL), 3.9 * s
-        c = heave_pitch_radiation_coefficients(boat, u, we)
-        ra, rb = float(c["a55"]) / r / am, float(c["b55"]) / (r * s) / bm
-        sa, sb = _stf_pitch(boat, u, we)
-        sa, sb = sa / r / am, sb / (r * s) / bm
-        ok = [abs(x - 1) <= 0.15 for x in (ra, rb, sa, sb)]
-        n_ok += all(ok[:2]) or all(ok[2:])
-        out.append(f"| {fn} | {am:.4f} | {ra:.2f} | {sa:.2f} | {bm:.3f} | {rb:.2f} | {sb:.2f} | "
-                   f"{'yes' if all(ok[:2]) or all(ok[2:]) else 'no'} |")
-    out += ["", f"Target: {'met' if n_ok == len(FNS) else 'missed'} ({n_ok} of {len(FNS)} speeds with both inside).", ""]
+           "", "Wigley I and III, ω_e√(L/g) 3.9 (the pitch resonance of Table 8 at Fn 0.2-0.4); measured: Tables 3-I "
+           "(`vpp/data/journee1992_wigley1_4_radiation.csv`) and 3-III. Ratios ours/measured. 'relative-motion' is "
+           "the package's strip theory (Gerritsma–Beukelman 1967 form, `heave_pitch_radiation_coefficients`); "
+           "'STF 1970' the Salvesen–Tuck–Faltinsen speed terms on the same zero-speed 2-D coefficients "
+           "(A55 = A55⁰ + U²/ω_e² A33⁰, B55 = B55⁰ + U²/ω_e² B33⁰, no transom).", "",
+           "| hull | Fn | a55 meas | relative-motion | STF 1970 | b55 meas | relative-motion | STF 1970 | within ±15 % |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    n_ok = n = 0
+    for hull in (1, 3):
+        boat = wigley_boat(hull)
+        g = boat.conditions.g
+        s, r = math.sqrt(g / WL), RHO * boat.hull.volume * WL**2
+        for fn in FNS:
+            w5, a5, b5 = forced_oscillation(fn, 5, hull)
+            am, bm = float(np.interp(3.9, w5, a5)), float(np.interp(3.9, w5, b5))
+            u, we = fn * math.sqrt(g * WL), 3.9 * s
+            c = heave_pitch_radiation_coefficients(boat, u, we)
+            ra, rb = float(c["a55"]) / r / am, float(c["b55"]) / (r * s) / bm
+            sa, sb = _stf_pitch(boat, u, we)
+            sa, sb = sa / r / am, sb / (r * s) / bm
+            ok = all(abs(x - 1) <= 0.15 for x in (ra, rb)) or all(abs(x - 1) <= 0.15 for x in (sa, sb))
+            n_ok, n = n_ok + ok, n + 1
+            out.append(f"| {'I' if hull == 1 else 'III'} | {fn} | {am:.4f} | {ra:.2f} | {sa:.2f} | {bm:.3f} | {rb:.2f} "
+                       f"| {sb:.2f} | {'yes' if ok else 'no'} |")
+    out += ["", f"Target: {'met' if n_ok == n else 'missed'} ({n_ok} of {n} cases with both inside).", ""]
     return out
 
 

@@ -91,12 +91,12 @@ def test_radiation_coefficients_at_zero_speed_are_the_sectional_sums():
     assert float(c["b55"]) == pytest.approx(np.trapezoid(n[:, 0] * (L / 2 - sec.x) ** 2, sec.x), rel=1e-9)
 
 
-def _coefficient_ratio(fn, wn, mode, key):
-    boat = wigley_boat(3)
+def _coefficient_ratio(fn, wn, mode, key, hull=3):
+    boat = wigley_boat(hull)
     g = boat.conditions.g
     s, r = math.sqrt(g / L), RHO * boat.hull.volume
     ours = float(heave_pitch_radiation_coefficients(boat, fn * math.sqrt(g * L), wn * s)[key])
-    w_, a_, b_ = forced_oscillation(fn, mode)
+    w_, a_, b_ = forced_oscillation(fn, mode, hull)
     scale = r * (L * L if mode == 5 else 1.0) * (s if key[0] == "b" else 1.0)
     return ours / scale / np.interp(wn, w_, a_ if key[0] == "a" else b_)
 
@@ -121,3 +121,29 @@ def test_pitch_radiation_coefficients_known_miss(fn, a55, b55):
     runs in cxs503/TensorBEM, benchmarks/journee_wigley3_forward_speed) show the same deficit in a55."""
     assert _coefficient_ratio(fn, 3.9, 5, "a55") == pytest.approx(a55, abs=0.02)
     assert _coefficient_ratio(fn, 3.9, 5, "b55") == pytest.approx(b55, abs=0.03)
+
+
+def test_wigley_i_and_iv_forced_oscillation_table_has_every_record():
+    """Tables 2/3-I and 2/3-IV: 8 frequencies x 2 amplitudes x 2 modes x 3 speeds per hull, less the second
+    amplitude of Wigley IV at Fn 0.4 (16 records): 96 + 80 = 176. Spot value: Table 3-I, Fn 0.2, the resonance
+    row (omega_nd 3.87/3.88): a55 0.0209/0.0210, b55 0.047/0.046."""
+    from vpp.data import load_table
+
+    t = load_table("journee1992_wigley1_4_radiation")
+    assert len(t.column("fn")) == 176
+    assert int((t.column("hull") == 1).sum()) == 96
+    w, a, b = forced_oscillation(0.2, 5, hull=1)
+    assert w[4] == pytest.approx(3.875) and a[4] == pytest.approx(0.02095) and b[4] == pytest.approx(0.0465)
+
+
+@pytest.mark.parametrize("fn, a55, b55", [
+    # Table 3-I at omega_e sqrt(L/g) 3.9: a55 0.0209 / 0.0237 / 0.0276, b55 0.046 / 0.039 / 0.031
+    (0.2, 0.96, 0.86), (0.3, 0.92, 1.02), (0.4, 0.87, 1.27),
+])
+def test_pitch_radiation_coefficients_of_wigley_i_are_near_the_tests(fn, a55, b55):
+    """On Wigley I (fuller sections) the same strip theory is within 15 % of Journee's pitch added inertia at
+    every speed and of the damping at Fn 0.2-0.3 (1.27x at 0.4): the 37 % a55 deficit is Wigley III's. Yet
+    the added-resistance peak of Wigley I at Fn 0.3 is 1.48x the measurement, so the radiation coefficients
+    are not the whole miss. Our values are asserted tightly; the measured ones are in the comment."""
+    assert _coefficient_ratio(fn, 3.9, 5, "a55", hull=1) == pytest.approx(a55, abs=0.02)
+    assert _coefficient_ratio(fn, 3.9, 5, "b55", hull=1) == pytest.approx(b55, abs=0.03)

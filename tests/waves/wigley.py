@@ -65,13 +65,19 @@ def measured_raos(hull: int, fn: float):
     return lams, np.array(mean[:n]), np.array(mean[n:2 * n]), np.real(np.array(mean[2 * n:]))
 
 
-def forced_oscillation(fn: float, mode: int):
-    """Journee's Table 2-III (mode 3) or 3-III (mode 5) at one Froude number, the two oscillation amplitudes
-    averaged at equal row: (omega_e sqrt(L/g), added mass, damping), non-dimensional as in the table."""
-    t = load_table("journee1992_wigley3_radiation")
-    m = np.isclose(t.column("fn"), fn) & (t.column("mode") == mode)
-    cols = [t.column(c)[m].reshape(-1, 2).mean(axis=1) for c in ("omega_nd", "a_self", "b_self")]
-    return tuple(cols)
+def forced_oscillation(fn: float, mode: int, hull: int = 3):
+    """Journee's Table 2 (mode 3) or 3 (mode 5) of Wigley ``hull`` (1, 3 or 4) at one Froude number, the
+    oscillation amplitudes averaged at equal row: (omega_e sqrt(L/g), added mass, damping), non-dimensional as
+    in the table."""
+    if hull == 3:
+        t = load_table("journee1992_wigley3_radiation")
+        m = np.isclose(t.column("fn"), fn) & (t.column("mode") == mode)
+        return tuple(t.column(c)[m].reshape(-1, 2).mean(axis=1) for c in ("omega_nd", "a_self", "b_self"))
+    t = load_table("journee1992_wigley1_4_radiation")
+    m = (t.column("hull") == hull) & np.isclose(t.column("fn"), fn) & (t.column("mode") == mode)
+    rows = t.column("row")[m]
+    return tuple(np.array([t.column(c)[m][rows == r].mean() for r in np.unique(rows)])
+                 for c in ("omega_nd", "a_self", "b_self"))
 
 
 def measured_peak(hull: int, fn: float):
