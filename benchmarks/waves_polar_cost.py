@@ -35,19 +35,23 @@ def timed(boat, waves, repeats: int) -> tuple[float, str]:
     return best, failed
 
 
+def lines(repeats: int = 2) -> list[str]:
+    """The Markdown table of the warm polar times, with the load average before and after."""
+    boat = vpp.load_boat(ROOT / "configs" / "yd41.yaml")
+    calm, calm_failed = timed(boat, None, repeats)
+    out = [f"Load average {os.getloadavg()[0]:.2f} (2 cores) before; best of {repeats} warm polars.", "",
+           "| case | warm polar s | failed / no-way points | ratio to calm | target <= 1.5 |", "|---|---|---|---|---|",
+           f"| calm | {calm:.1f} | {calm_failed} | 1.00 | – |"]
+    for model in MODELS:
+        t, failed = timed(boat, Waves(sea=SEA, model=model), repeats)
+        out.append(f"| waves, {model} | {t:.1f} | {failed} | {t / calm:.2f} | {'met' if t / calm <= 1.5 else 'missed'} |")
+    return out + ["", f"Load average {os.getloadavg()[0]:.2f} after.", ""]
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeats", type=int, default=2)
-    args = ap.parse_args()
-    boat = vpp.load_boat(ROOT / "configs" / "yd41.yaml")
-    calm, calm_failed = timed(boat, None, args.repeats)
-    print(f"load average {os.getloadavg()[0]:.2f} (2 cores)\n")
-    print("| case | warm polar s | failed / no-way points | ratio to calm | target <= 1.5 |\n|---|---|---|---|---|")
-    print(f"| calm | {calm:.1f} | {calm_failed} | 1.00 | – |")
-    for model in MODELS:
-        t, failed = timed(boat, Waves(sea=SEA, model=model), args.repeats)
-        print(f"| waves, {model} | {t:.1f} | {failed} | {t / calm:.2f} | {'met' if t / calm <= 1.5 else 'missed'} |")
-    print(f"\nload average after {os.getloadavg()[0]:.2f}")
+    print("\n".join(lines(ap.parse_args().repeats)))
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 """Waves: strip theory against Journée's (1992) Wigley measurements, the YD-41 in one-parameter seas,
 heading dependence, and precomputation time.
 
-Run: .venv/bin/python benchmarks/waves_report.py   (about 30 s; writes benchmarks/accuracy/waves_wigley.png,
+Run: .venv/bin/python benchmarks/waves_report.py [--polar]   (about 30 s, --polar several minutes more; writes benchmarks/accuracy/waves_wigley.png,
 benchmarks/accuracy/waves_validation.md and prints the same tables)
 """
 
@@ -412,8 +412,18 @@ def report() -> str:
 
 
 def main():
+    import argparse
+
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--polar", action="store_true", help="also time the YD-41 polar in waves against calm "
+                    "(benchmarks/waves_polar_cost.py, several minutes)")
     OUT.mkdir(parents=True, exist_ok=True)
     text = report()
+    if ap.parse_args().polar:
+        from benchmarks.waves_polar_cost import lines as polar_lines
+
+        text += "\n### Target: the YD-41 polar in waves costs no more than 1.5x the calm one (warm)\n\n"
+        text += "\n".join(polar_lines()) + "\n"
     (OUT / "waves_validation.md").write_text(text, encoding="utf-8")
     print(text)
 

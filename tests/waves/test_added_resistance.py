@@ -62,18 +62,33 @@ def test_head_seas_resist_more_than_beam_and_following(model):
     assert head > 3.0 * beam
 
 
-@pytest.mark.parametrize("model, fn, lo, hi", [
-    ("kvt2006", 0.30, 1.0, 1.5),
-    ("kvt2006", 0.40, 1.0, 1.5),
-    # the radiated-energy method lacks short-wave reflection, so its peak sits a little shorter (0.98 L)
-    ("strip_theory", 0.30, 0.9, 1.5),
-    ("strip_theory", 0.40, 0.9, 1.5),
-])
-def test_head_sea_operator_peaks_near_one_boat_length(model, fn, lo, hi):
+@pytest.mark.parametrize("fn", [0.30, 0.40])
+def test_kvt_head_sea_peak_is_the_vertex_through_its_table_nodes(fn):
+    """At a table node of kyy (0.25), Fn and heading (180 deg) the spline's peak must sit where the parabola
+    through the three largest-neighbourhood lambda nodes of the raw regression (coefficients x hull basis)
+    puts it: vertex = l1 + d (y0 - y2)/(2 (y0 - 2 y1 + y2)), d = 0.1 (1.119 at Fn 0.3, 1.280 at 0.4 for the
+    YD-41)."""
+    from vpp.waves.response import kvt2006_rhat
+
+    h = BOAT.hull
+    boat = _with_kyy(0.25)
+    kyy, fns, _, lams, rhat = kvt2006_rhat(h.lwl, h.bwl, h.tc, h.volume, h.cp)
+    row = rhat[1, int(np.argmin(np.abs(fns - fn))), -1]
+    j = int(np.argmax(row))
+    y0, y1, y2 = row[j - 1:j + 2]
+    vertex = lams[j] + 0.1 * (y0 - y2) / (2.0 * (y0 - 2.0 * y1 + y2))
+    lam = np.linspace(0.5, 3.0, 2501)
+    op = MODELS["kvt2006"](boat, fn * math.sqrt(G * L), math.pi, np.sqrt(2 * math.pi * G / (lam * L)))
+    assert lam[np.argmax(op)] == pytest.approx(vertex, abs=0.005)
+
+
+@pytest.mark.parametrize("fn, lam_peak", [(0.30, 1.08), (0.40, 1.21)])
+def test_strip_head_sea_peak_on_the_yd41(fn, lam_peak):
+    """Our value, asserted tightly (the strip theory's peak against measurement is checked on Journee's
+    Wigleys in test_wigley_validation.py); it lies 0.03-0.06 L shorter than KVT's (1.11, 1.27)."""
     lam = np.linspace(0.5, 3.0, 251)
-    w = np.sqrt(2 * math.pi * G / (lam * L))
-    op = MODELS[model](BOAT, fn * math.sqrt(G * L), math.pi, w)
-    assert lo <= lam[np.argmax(op)] <= hi
+    op = MODELS["strip_theory"](BOAT, fn * math.sqrt(G * L), math.pi, np.sqrt(2 * math.pi * G / (lam * L)))
+    assert lam[np.argmax(op)] == pytest.approx(lam_peak, abs=0.015)
 
 
 @pytest.mark.parametrize("model", sorted(MODELS))

@@ -114,3 +114,14 @@ def test_yacht_is_outside_the_checked_range_and_says_so():
     assert any(w.startswith("CB ") and "0.45-0.57" in w for w in lines)
     assert not added_resistance_warnings(wigley_boat(3), "liu_papanikolaou", speeds=[0.3 * math.sqrt(9.80665 * WL)],
                                          headings=[math.pi])
+
+
+def test_boat_file_can_choose_the_model(tmp_path):
+    from pathlib import Path
+
+    import vpp
+
+    yd41 = Path(__file__).resolve().parents[2] / "configs" / "yd41.yaml"
+    f = tmp_path / "b.yaml"
+    f.write_text(yd41.read_text() + "\nwaves:\n  hs: 1.0\n  tp: 4.5\n  model: liu_papanikolaou\n")
+    assert vpp.load_boat(f).sea.model == "liu_papanikolaou"

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import vpp
+from vpp.util.units import KNOT
 from vpp.waves.polar_term import Waves, added_resistance_term
 from vpp.waves.spectra import SeaState
 
@@ -46,10 +48,14 @@ def test_head_seas_slow_the_beat(boat, calm):
 
 
 def test_added_resistance_grows_with_hs(boat):
-    r = [vpp.solve_polar(boat, tws=[12], twa=[60], beat=False, run=False,
-                         waves=Waves(sea=SeaState(hs, 4.5))).table["added_resistance_n"].iloc[0] for hs in (0.5, 1.0)]
-    # R_aw ~ Hs^2 at fixed speed; the boat also slows, so the ratio is a little under 4
-    assert 2.5 < r[1] / r[0] < 4.2
+    """R_aw = Hs^2 U(speed, mu, Tp): doubling Hs gives 4 U(v1)/U(v0) with each point's own speed, exactly."""
+    t = [vpp.solve_polar(boat, tws=[12], twa=[60], beat=False, run=False,
+                         waves=Waves(sea=SeaState(hs, 4.5))).table.iloc[0] for hs in (0.5, 1.0)]
+    term = added_resistance_term(boat, Waves(sea=SeaState(1.0, 4.5)), [4.5])
+    twa = math.radians(60.0)
+    unit = [float(term(r["boat_speed_kn"] * KNOT, twa, 1.0, 4.5)) for r in t]
+    assert t[1]["boat_speed_kn"] < t[0]["boat_speed_kn"]  # the bigger sea slows the boat
+    assert t[1]["added_resistance_n"] / t[0]["added_resistance_n"] == pytest.approx(4.0 * unit[1] / unit[0], rel=1e-6)
 
 
 def test_smaller_pitch_gyradius_beats_better_in_waves(boat):
