@@ -363,6 +363,35 @@ def wind_sea_lines(boat):
     return out + [""]
 
 
+def operator_error_lines():
+    """Mean |error| of the operator against every Table 8 wavelength in lambda/L 0.5-2.0 (the S-175 target's
+    measure, on the benchmark ships reachable here)."""
+    models = ("strip_theory", "liu_papanikolaou")
+    out = ["### Target measure on the Wigleys: mean |error| of the operator over λ/L 0.5–2.0", "",
+           "The S-175 target's measure applied to the measured ships reachable here (Journée's Wigley I and III, "
+           "Table 8): at every measured wavelength in 0.5–2.0, |ours − the trials' mean|, summed and divided by "
+           "the sum of |the trials' mean| (a point-wise relative error is undefined where the measurement is ~0).",
+           "", "| hull | Fn | wavelengths | " + " | ".join(models) + " |", "|---|---|---|" + "---|" * len(models)]
+    tot = {m: [0.0, 0.0] for m in models}
+    for hull in (1, 3):
+        for fn in FNS:
+            d = table8(hull, fn)
+            lams = np.unique(d["lambda_over_l"])
+            lams = lams[(lams >= 0.5 - 1e-9) & (lams <= 2.0 + 1e-9)]
+            meas = np.array([d["raw"][d["lambda_over_l"] == x].mean() for x in lams])
+            cells = []
+            for m in models:
+                ours = np.interp(lams, LAM, wigley_model_curve(hull, fn, m))
+                err, ref = float(np.abs(ours - meas).sum()), float(np.abs(meas).sum())
+                tot[m][0] += err
+                tot[m][1] += ref
+                cells.append(f"{err / ref:.0%}")
+            out.append(f"| {'I' if hull == 1 else 'III'} | {fn} | {len(lams)} | " + " | ".join(cells) + " |")
+    out.append("| all | | | " + " | ".join(f"**{tot[m][0] / tot[m][1]:.0%}**" for m in models) + " |")
+    best = min(tot[m][0] / tot[m][1] for m in models)
+    return out + ["", f"Target ≤ 25 %: {'met' if best <= 0.25 else 'missed'} on the Wigleys (best model {best:.0%}).", ""]
+
+
 def s175_lines():
     return ["### Target: S-175 mean |error| ≤ 25 % over λ/L 0.5–2.0", "",
             "Not measured: no S-175 added-resistance measurement (Fujii & Takahashi 1975, Nakamura & Naito 1977, "
@@ -387,7 +416,7 @@ def report() -> str:
                      f"| {ol / ml:.2f} | {ms:.1f} | {os_:.2f} | {ra:.2f} | {hv:.2f} / {hm:.2f} |")
     plot(OUT / "waves_wigley.png")
     lines += ["", "![Wigley validation](accuracy/waves_wigley.png)", ""]
-    lines += wigley_target_lines() + radiation_target_lines() + s175_lines()
+    lines += wigley_target_lines() + radiation_target_lines() + s175_lines() + operator_error_lines()
     lines += radiation_lines() + attempt_lines() + kvt_lines() + growth_lines()
     boat = _boat()
     rcalm, rows = yd41_table(boat)
