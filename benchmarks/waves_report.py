@@ -346,6 +346,18 @@ def growth_lines():
             lam = 2 * math.pi * boat.conditions.g / (gr.omega_peak**2 * boat.hull.lwl)
             out.append(f"| {name} | {m} | {lam:.2f} | {gr.r_low:.0f} | {gr.r_high:.0f} | {gr.growth:.2f} "
                        f"| {gr.density_ratio:.2f} |")
+    from vpp.waves.spectra import sea_state_for_wind
+
+    lo, hi = sea_state_for_wind(8 * KNOT), sea_state_for_wind(25 * KNOT)
+    out += ["", f"The same in the fetch-limited wind sea (30 km, JONSWAP 3.3) of TWS 8 and 25 kn: Hs {lo.hs:.2f} → "
+            f"{hi.hs:.2f} m, Tp {lo.tp:.2f} → {hi.tp:.2f} s ((Hs ratio)² = {(hi.hs / lo.hs) ** 2:.1f}); YD-41, Fn 0.35, "
+            "head seas. Here the spectral peak sits near the response, so the narrow-band estimate does not apply.", "",
+            "| model | R_aw TWS 8 kn N | R_aw TWS 25 kn N | growth | narrow-band estimate |", "|---|---|---|---|---|"]
+    boat = _boat()
+    u = 0.35 * math.sqrt(boat.conditions.g * boat.hull.lwl)
+    for m in MODELS:
+        gr = hs_growth(boat, m, u, math.pi, lo, hi)
+        out.append(f"| {m} | {gr.r_low:.0f} | {gr.r_high:.0f} | {gr.growth:.2f} | {gr.density_ratio:.2f} |")
     return out + [""]
 
 
