@@ -62,18 +62,33 @@ def test_head_seas_resist_more_than_beam_and_following(model):
     assert head > 3.0 * beam
 
 
-@pytest.mark.parametrize("model, fn, lo, hi", [
-    ("kvt2006", 0.30, 1.0, 1.5),
-    ("kvt2006", 0.40, 1.0, 1.5),
-    # the radiated-energy method lacks short-wave reflection, so its peak sits a little shorter (0.98 L)
-    ("strip_theory", 0.30, 0.9, 1.5),
-    ("strip_theory", 0.40, 0.9, 1.5),
-])
-def test_head_sea_operator_peaks_near_one_boat_length(model, fn, lo, hi):
+@pytest.mark.parametrize("fn", [0.30, 0.40])
+def test_kvt_head_sea_peak_is_the_vertex_through_its_table_nodes(fn):
+    """At a table node of kyy (0.25), Fn and heading (180 deg) the spline's peak must sit where the parabola
+    through the three largest-neighbourhood lambda nodes of the raw regression (coefficients x hull basis)
+    puts it: vertex = l1 + d (y0 - y2)/(2 (y0 - 2 y1 + y2)), d = 0.1 (1.119 at Fn 0.3, 1.280 at 0.4 for the
+    YD-41)."""
+    from vpp.waves.response import kvt2006_rhat
+
+    h = BOAT.hull
+    boat = _with_kyy(0.25)
+    kyy, fns, _, lams, rhat = kvt2006_rhat(h.lwl, h.bwl, h.tc, h.volume, h.cp)
+    row = rhat[1, int(np.argmin(np.abs(fns - fn))), -1]
+    j = int(np.argmax(row))
+    y0, y1, y2 = row[j - 1:j + 2]
+    vertex = lams[j] + 0.1 * (y0 - y2) / (2.0 * (y0 - 2.0 * y1 + y2))
+    lam = np.linspace(0.5, 3.0, 2501)
+    op = MODELS["kvt2006"](boat, fn * math.sqrt(G * L), math.pi, np.sqrt(2 * math.pi * G / (lam * L)))
+    assert lam[np.argmax(op)] == pytest.approx(vertex, abs=0.005)
+
+
+@pytest.mark.parametrize("fn, lam_peak", [(0.30, 1.08), (0.40, 1.21)])
+def test_strip_head_sea_peak_on_the_yd41(fn, lam_peak):
+    """Our value, asserted tightly (the strip theory's peak against measurement is checked on Journee's
+    Wigleys in test_wigley_validation.py); it lies 0.03-0.06 L shorter than KVT's (1.11, 1.27)."""
     lam = np.linspace(0.5, 3.0, 251)
-    w = np.sqrt(2 * math.pi * G / (lam * L))
-    op = MODELS[model](BOAT, fn * math.sqrt(G * L), math.pi, w)
-    assert lo <= lam[np.argmax(op)] <= hi
+    op = MODELS["strip_theory"](BOAT, fn * math.sqrt(G * L), math.pi, np.sqrt(2 * math.pi * G / (lam * L)))
+    assert lam[np.argmax(op)] == pytest.approx(lam_peak, abs=0.015)
 
 
 @pytest.mark.parametrize("model", sorted(MODELS))
@@ -91,9 +106,11 @@ def test_models_agree_in_trend_and_report_difference():
     for v, a, b, d in zip(speeds, kvt, strip, diff):
         print(f"  {v:4.2f} {a:7.1f} {b:7.1f} {d:+6.1%}")
     assert np.corrcoef(kvt, strip)[0, 1] > 0.8  # same trend with speed
-    # same order of magnitude: this is the evidence for the rho g LWL normalisation of the regression
-    # (a B^2/L normalisation would make KVT ~ (L/B)^2 = 14 times smaller)
-    assert np.all(np.abs(np.log(strip / kvt)) < math.log(2.0))
+    # the evidence for the rho g LWL normalisation of the regression: with it the two independent models
+    # differ by +15.5 to +19.5 % over these speeds; a B^2/L normalisation would make KVT (L/B)^2 smaller
+    ratio_bb = (BOAT.hull.lwl / BOAT.hull.bwl) ** 2
+    assert ratio_bb > 10.0
+    assert np.all((diff > 0.15) & (diff < 0.20))
 
 
 def test_spreading_lowers_head_sea_and_raises_beam_sea_resistance():
