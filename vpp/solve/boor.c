@@ -28,11 +28,12 @@ typedef long long int int_t;
    derivative of one curve at one point several times over (once per forward seed: the YD-41's has
    125 calls for about 30 distinct curve-and-point pairs), so the last basis of each knot vector is
    kept: a call with the same knot vector (the same static array of the library) and the same x, bit
-   for bit, reuses it. One process evaluates a library at a time (workers are processes), so the table
-   needs no lock; a slot shared by two knot vectors is only a miss. */
+   for bit, reuses it. The table is the thread's own (thread-local storage): two threads solving with
+   one library at once (a Dask worker's threads) neither share nor tear an entry, and within a thread
+   the evaluations run one after another; a slot shared by two knot vectors is only a miss. */
 #define BASIS_SLOTS 64
 #define MAX_BASIS 15 /* 2 degree + 1 for degree 7 */
-static struct {
+static _Thread_local struct {
   const real_t* knots;
   uint64_t x_bits;
   int_t degree, n_knots, start;

@@ -39,6 +39,7 @@ from __future__ import annotations
 import contextlib
 import functools
 import os
+import threading
 import time
 import warnings
 from collections.abc import Callable
@@ -55,11 +56,14 @@ from vpp.hydro.hydrostatics import righting_moment, trim_and_sinkage, trim_momen
 from vpp.model_options import ModelOptions
 from vpp.solve.chatter import NAN_NOTE, captured_casadi_warnings
 from vpp.solve.fast_sx import sx_fast_paths
-from vpp.solve.ipm import CompiledIpm
+from vpp.solve.ipm import WOULD_SCALE, CompiledIpm
 from vpp.solve.lift import lift_constants, lifted_structure
 from vpp.solve.variables import INDEX, NX, SCALE
 
 REEF_TIE_BREAK = 1e-4  #: scaled-objective cost of one unit of reef (flat costs nothing)
+#: IPOPT solves of a process run one at a time: a solver's ``stats()`` are those of its last call
+#: whichever thread made it, and the capture of CasADi's warnings swaps the process's ``sys.stderr``
+_IPOPT_LOCK = threading.Lock()
 
 IPOPT_COMMON = {
     "ipopt.print_level": 0,
@@ -211,7 +215,7 @@ def _library_ipm(library: str, n_g: int) -> CompiledIpm | None:
     if os.environ.get("VPP_IPM", "1") == "0":
         return None
     try:
-        return CompiledIpm(library, NX, n_g)
+        return CompiledIpm(library, NX, n_g, IPOPT_COMMON, IPOPT_COMMON | IPOPT_WARM)
     except (OSError, AttributeError):
         return None
 
@@ -371,10 +375,11 @@ def solve_point(eq: Equilibrium, tws: float, weights: tuple[float, float], lbx, 
         args |= {"x0": np.clip(warm.x, lbx, ubx) / SCALE, "lam_x0": warm.lam_x, "lam_g0": warm.lam_g}
     if eq.ipm is not None and (s := _ipm_solve(eq.ipm, args, lbx, ubx, eq.max_iter, ipopt_fallback)) is not None:
         return s
-    solver = eq.solver_warm if warm_start else eq.solver_cold  # IPOPT built here, on first need
-    with captured_casadi_warnings() as chatter:  # NaN warnings: once in the status, not hundreds of lines
-        r = solver(**args)
-    st = solver.stats()
+    with _IPOPT_LOCK:
+        solver = eq.solver_warm if warm_start else eq.solver_cold  # IPOPT built here, on first need
+        with captured_casadi_warnings() as chatter:  # NaN warnings: once in the status, not hundreds of lines
+            r = solver(**args)
+        st = solver.stats()
     # IPOPT relaxes bounds by ~1e-8 (bound_relax_factor); report values inside the true bounds
     x = np.clip(np.asarray(r["x"]).ravel() * SCALE, lbx, ubx)
     ok = bool(st["success"]) or st["return_status"] == "Solved_To_Acceptable_Level"
@@ -389,9 +394,12 @@ def _ipm_solve(ipm: CompiledIpm, args: dict, lbx, ubx, max_iter: int, fallback: 
     """The compiled interior-point solver from IPOPT's arguments. None where it gives up for want of
     what it leaves out (restoration phase and the like) and ``fallback``: the caller then runs IPOPT
     from the same start; without ``fallback`` that failure is returned. Out of iterations it is a
-    failed solve as IPOPT's would be, since it follows IPOPT's iterates."""
+    failed solve as IPOPT's would be, since it follows IPOPT's iterates. None also where IPOPT would
+    scale the NLP at this start (:data:`vpp.solve.ipm.WOULD_SCALE`): IPOPT solves it, fallback or not."""
     t0 = time.perf_counter()
     r = ipm(args["x0"], args["p"], args["lbx"], args["ubx"], args.get("lam_x0"), args.get("lam_g0"), max_iter=max_iter)
+    if r.status == WOULD_SCALE:
+        return None
     x = np.clip(r.x * SCALE, lbx, ubx)
     ran_out = r.status == "Maximum_Iterations_Exceeded"
     usable = bool((r.success or ran_out) and np.all(np.isfinite(x)))
@@ -413,8 +421,8 @@ def evaluate_outputs(eq: Equilibrium, x: np.ndarray, tws: float, sea: tuple[floa
 class BufferedCall:
     """A CasADi function of dense numeric arguments called through ``Function.buffer()``: the same
     evaluation as ``function(*args)`` without the Python wrapper's argument conversion (9 us a call
-    of the YD-41's outputs instead of 43 us). One call at a time: the arguments and results live in
-    arrays this object owns (a forked worker has its own copy)."""
+    of the YD-41's outputs instead of 43 us). One call at a time, under a lock of its own: the
+    arguments and results live in arrays this object owns, which threads would otherwise share."""
 
     def __init__(self, function: ca.Function):
         sizes = [(function.nnz_in(i), function.numel_in(i)) for i in range(function.n_in())]
@@ -425,6 +433,7 @@ class BufferedCall:
         self._ins = [np.zeros(function.nnz_in(i)) for i in range(function.n_in())]
         self._outs = [np.zeros(function.nnz_out(i)) for i in range(function.n_out())]
         self._buffer, self._trigger = function.buffer()
+        self._lock = threading.Lock()
         for i, a in enumerate(self._ins):
             self._buffer.set_arg(i, memoryview(a))
         for i, a in enumerate(self._outs):
@@ -432,7 +441,8 @@ class BufferedCall:
 
     def __call__(self, *args) -> np.ndarray:
         """The first output (flattened, a copy) at ``args``."""
-        for a, v in zip(self._ins, args, strict=True):
-            a[:] = v
-        self._trigger()
-        return self._outs[0].copy()
+        with self._lock:
+            for a, v in zip(self._ins, args, strict=True):
+                a[:] = v
+            self._trigger()
+            return self._outs[0].copy()

@@ -11,12 +11,15 @@ Inside :func:`sx_fast_paths` the SX arithmetic operators and the casadi function
 symbols or Python numbers, and to CasADi's own functions for anything else (DM, MX, NumPy arrays):
 the same C++ function builds the same nodes either way, so the traced graph is the same graph
 (``tests/solve/test_fast_sx.py`` compares fingerprints and values on every ``configs/`` boat). The
-patch is process-wide while the block runs: one trace at a time, as the equilibrium is built.
+patch is process-wide while the block runs: one trace at a time, as the equilibrium is built. A
+thread entering the block waits until another thread's block has ended (a lock), so that the patch
+is made and undone once; the SX arithmetic of other threads meanwhile builds the same nodes either way.
 """
 
 from __future__ import annotations
 
 import contextlib
+import threading
 
 import casadi as ca
 
@@ -26,6 +29,7 @@ _BINARY = {"__add__": (ca.OP_ADD, False), "__radd__": (ca.OP_ADD, True), "__sub_
 _UNARY = {"exp": ca.OP_EXP, "log": ca.OP_LOG, "log1p": ca.OP_LOG1P, "sqrt": ca.OP_SQRT, "sin": ca.OP_SIN,
           "cos": ca.OP_COS, "tan": ca.OP_TAN, "tanh": ca.OP_TANH}
 _depth = 0
+_lock = threading.RLock()  #: held by the thread inside the block (its nested blocks re-enter it)
 
 
 def _operator(name: str, op: int, reflected: bool):
@@ -55,7 +59,13 @@ def _function(name: str, op: int):
 @contextlib.contextmanager
 def sx_fast_paths():
     """SX operators and casadi's elementary functions on SX without the overload dispatch, inside the
-    block (module notes); nested blocks share the outer one's patch."""
+    block (module notes); nested blocks share the outer one's patch. One thread at a time (module notes)."""
+    with _lock, _patch():
+        yield
+
+
+@contextlib.contextmanager
+def _patch():
     global _depth
     if _depth:
         _depth += 1

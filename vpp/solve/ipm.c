@@ -34,7 +34,17 @@ typedef double real;
 #define MMAX 12
 #define FILTER_MAX 400
 
-enum { VPP_IPM_SOLVED = 0, VPP_IPM_ACCEPTABLE = 1, VPP_IPM_MAX_ITER = -1, VPP_IPM_FAILED = -2, VPP_IPM_SETUP = -3 };
+enum { VPP_IPM_SOLVED = 0, VPP_IPM_ACCEPTABLE = 1, VPP_IPM_MAX_ITER = -1, VPP_IPM_FAILED = -2, VPP_IPM_SETUP = -3,
+       VPP_IPM_IPOPT_WOULD_SCALE = -4 };
+
+/* The IPOPT options this solver follows, as the caller passes them (opt[], in this order: the names and
+ * IPOPT's defaults are vpp/solve/ipm.py's OPTIONS, filled from the IPOPT options of the same solve) */
+enum {
+    OPT_TOL, OPT_DUAL_INF_TOL, OPT_CONSTR_VIOL_TOL, OPT_COMPL_INF_TOL, OPT_ACCEPTABLE_TOL, OPT_ACCEPTABLE_ITER,
+    OPT_ACCEPTABLE_DUAL_INF_TOL, OPT_ACCEPTABLE_CONSTR_VIOL_TOL, OPT_ACCEPTABLE_COMPL_INF_TOL, OPT_MU_INIT,
+    OPT_BOUND_PUSH, OPT_BOUND_FRAC, OPT_BOUND_MULT_INIT_VAL, OPT_WARM_START_BOUND_PUSH, OPT_WARM_START_BOUND_FRAC,
+    OPT_WARM_START_MULT_BOUND_PUSH, OPT_BOUND_RELAX_FACTOR, OPT_NLP_SCALING_MAX_GRADIENT, OPT_COUNT
+};
 
 int nlp_f(const real **arg, real **res, ci *iw, real *w, int mem);
 int nlp_g(const real **arg, real **res, ci *iw, real *w, int mem);
@@ -53,17 +63,32 @@ const ci *nlp_hess_l_sparsity_out(ci i);
 
 /* ---------------------------------------------------------------- evaluation */
 
-static int n, m, ready;
-static const real **arg;
-static real **res;
-static ci *iw;
-static real *w, *nzbuf;
-static const ci *sp_grad, *sp_jac, *sp_hess;
+/* Everything one call of vpp_ipm_solve evaluates with: the sizes, the generated functions' argument,
+ * result and work vectors and the sparsity patterns. Allocated per call (eval_open) and freed at its
+ * end (eval_close): nothing is static, so two threads may solve with one library at once. */
+typedef struct {
+    int n, m;
+    const real **arg;
+    real **res;
+    ci *iw;
+    real *w, *nzbuf;
+    const ci *sp_grad, *sp_jac, *sp_hess;
+} Eval;
 
-static int setup(void) {
+static void eval_close(Eval *ev) {
+    free(ev->arg);
+    free(ev->res);
+    free(ev->iw);
+    free(ev->w);
+    free(ev->nzbuf);
+    memset(ev, 0, sizeof *ev);
+}
+
+static int eval_open(Eval *ev) {
     ci a, r, i, ww, sza = 8, szr = 8, szi = 0, szw = 0, nz;
     int (*works[5])(ci *, ci *, ci *, ci *) = {nlp_f_work, nlp_g_work, nlp_grad_f_work, nlp_jac_g_work,
                                                nlp_hess_l_work};
+    memset(ev, 0, sizeof *ev);
     for (int k = 0; k < 5; k++) {
         works[k](&a, &r, &i, &ww);
         if (a > sza) sza = a;
@@ -71,20 +96,22 @@ static int setup(void) {
         if (i > szi) szi = i;
         if (ww > szw) szw = ww;
     }
-    n = (int)nlp_grad_f_sparsity_in(0)[0];
-    m = (int)nlp_jac_g_sparsity_out(0)[0];
-    if (n > NMAX || m > MMAX || m < 1) return VPP_IPM_SETUP;
-    sp_grad = nlp_grad_f_sparsity_out(1);
-    sp_jac = nlp_jac_g_sparsity_out(1);
-    sp_hess = nlp_hess_l_sparsity_out(0);
-    nz = (ci)n * n + (ci)m * n + n + m + 8;
-    arg = calloc((size_t)sza, sizeof(real *));
-    res = calloc((size_t)szr, sizeof(real *));
-    iw = malloc((size_t)(szi + 1) * sizeof(ci));
-    w = malloc((size_t)(szw + 1) * sizeof(real));
-    nzbuf = malloc((size_t)nz * sizeof(real));
-    if (!arg || !res || !iw || !w || !nzbuf) return VPP_IPM_SETUP;
-    ready = 1;
+    ev->n = (int)nlp_grad_f_sparsity_in(0)[0];
+    ev->m = (int)nlp_jac_g_sparsity_out(0)[0];
+    if (ev->n > NMAX || ev->m > MMAX || ev->m < 1) return VPP_IPM_SETUP;
+    ev->sp_grad = nlp_grad_f_sparsity_out(1);
+    ev->sp_jac = nlp_jac_g_sparsity_out(1);
+    ev->sp_hess = nlp_hess_l_sparsity_out(0);
+    nz = (ci)ev->n * ev->n + (ci)ev->m * ev->n + ev->n + ev->m + 8;
+    ev->arg = calloc((size_t)sza, sizeof(real *));
+    ev->res = calloc((size_t)szr, sizeof(real *));
+    ev->iw = malloc((size_t)(szi + 1) * sizeof(ci));
+    ev->w = malloc((size_t)(szw + 1) * sizeof(real));
+    ev->nzbuf = malloc((size_t)nz * sizeof(real));
+    if (!ev->arg || !ev->res || !ev->iw || !ev->w || !ev->nzbuf) {
+        eval_close(ev);
+        return VPP_IPM_SETUP;
+    }
     return 0;
 }
 
@@ -104,43 +131,54 @@ static void scatter(const ci *sp, const real *nz, real *dense, int symmetric) {
     }
 }
 
-static int eval_fg(const real *x, const real *p, real *f, real *g) {
+static int eval_fg(const Eval *ev, const real *x, const real *p, real *f, real *g) {
+    const real **arg = ev->arg;
+    real **res = ev->res;
     arg[0] = x;
     arg[1] = p;
     res[0] = f;
-    if (nlp_f(arg, res, iw, w, 0)) return 1;
+    if (nlp_f(arg, res, ev->iw, ev->w, 0)) return 1;
     arg[0] = x;
     arg[1] = p;
     res[0] = g;
-    return nlp_g(arg, res, iw, w, 0);
+    return nlp_g(arg, res, ev->iw, ev->w, 0);
 }
 
 typedef struct {
     real f, grad[NMAX], g[MMAX], J[MMAX * NMAX], H[NMAX * NMAX];
 } Evals;
 
-static int eval_derivatives(const real *x, const real *p, const real *y, Evals *e) {
-    static real one = 1.0;
+/* the objective's gradient and the residuals' Jacobian at x (e->f, e->grad, e->g, e->J) */
+static int eval_first_derivatives(const Eval *ev, const real *x, const real *p, Evals *e) {
+    const real **arg = ev->arg;
+    real **res = ev->res, *nzbuf = ev->nzbuf;
     /* a generated function may use the entries of arg and res past its own as scratch: set them each call */
     arg[0] = x;
     arg[1] = p;
     res[0] = &e->f;
     res[1] = nzbuf;
-    if (nlp_grad_f(arg, res, iw, w, 0)) return 1;
-    scatter(sp_grad, nzbuf, e->grad, 0);
+    if (nlp_grad_f(arg, res, ev->iw, ev->w, 0)) return 1;
+    scatter(ev->sp_grad, nzbuf, e->grad, 0);
     arg[0] = x;
     arg[1] = p;
     res[0] = e->g;
     res[1] = nzbuf;
-    if (nlp_jac_g(arg, res, iw, w, 0)) return 1;
-    scatter(sp_jac, nzbuf, e->J, 0);
+    if (nlp_jac_g(arg, res, ev->iw, ev->w, 0)) return 1;
+    scatter(ev->sp_jac, nzbuf, e->J, 0);
+    return 0;
+}
+
+static int eval_derivatives(const Eval *ev, const real *x, const real *p, const real *y, Evals *e) {
+    const real one = 1.0, **arg = ev->arg;
+    real **res = ev->res, *nzbuf = ev->nzbuf;
+    if (eval_first_derivatives(ev, x, p, e)) return 1;
     arg[0] = x;
     arg[1] = p;
     arg[2] = &one;
     arg[3] = y;
     res[0] = nzbuf;
-    if (nlp_hess_l(arg, res, iw, w, 0)) return 1;
-    scatter(sp_hess, nzbuf, e->H, 1);
+    if (nlp_hess_l(arg, res, ev->iw, ev->w, 0)) return 1;
+    scatter(ev->sp_hess, nzbuf, e->H, 1);
     return 0;
 }
 
@@ -212,13 +250,19 @@ static void cholesky_solve(int k, const real *L, real *b) {
 /* ---------------------------------------------------------------- the free variables and bounds */
 
 typedef struct {
+    const Eval *ev;               /* this call's evaluation context */
+    int n, m;                     /* variables and residuals of the NLP */
     int nf, idx[NMAX];            /* free variables (lower < upper) */
     real l[NMAX], u[NMAX];        /* relaxed bounds of the free variables */
     int hl[NMAX], hu[NMAX];       /* which are finite */
     real xfull[NMAX];             /* the full x, fixed variables at their bound */
 } Space;
 
-static void make_space(const real *lbx, const real *ubx, Space *s) {
+static void make_space(const Eval *ev, const real *lbx, const real *ubx, real relax, Space *s) {
+    const int n = ev->n;
+    s->ev = ev;
+    s->n = n;
+    s->m = ev->m;
     s->nf = 0;
     for (int i = 0; i < n; i++) {
         s->xfull[i] = lbx[i];
@@ -227,8 +271,8 @@ static void make_space(const real *lbx, const real *ubx, Space *s) {
             s->idx[k] = i;
             s->hl[k] = isfinite(lbx[i]);
             s->hu[k] = isfinite(ubx[i]);
-            s->l[k] = lbx[i] - 1e-8 * fmax(1.0, fabs(lbx[i]));
-            s->u[k] = ubx[i] + 1e-8 * fmax(1.0, fabs(ubx[i]));
+            s->l[k] = lbx[i] - relax * fmax(1.0, fabs(lbx[i]));
+            s->u[k] = ubx[i] + relax * fmax(1.0, fabs(ubx[i]));
         }
     }
 }
@@ -272,8 +316,8 @@ static void slacks(const Space *s, Iterate *it) {
 
 /* evaluate f, g and the derivatives at it->x with multipliers it->y, reduced to the free variables */
 static int evaluate(Space *s, const real *p, Iterate *it, Evals *e) {
-    int nf = s->nf;
-    if (eval_derivatives(full_x(s, it->x), p, it->y, e)) return 1;
+    const int nf = s->nf, n = s->n, m = s->m;
+    if (eval_derivatives(s->ev, full_x(s, it->x), p, it->y, e)) return 1;
     it->f = e->f;
     for (int j = 0; j < m; j++) it->g[j] = e->g[j];
     for (int a = 0; a < nf; a++) {
@@ -296,6 +340,7 @@ typedef struct {
 /* IPOPT's optimality error of the barrier problem at mu (mu = 0: of the NLP), with s_max = 100 */
 static Error opt_error(const Space *s, const Iterate *it, real mu) {
     Error e = {0, 0, 0, 0};
+    const int m = s->m;
     real sum_y = 0.0, sum_z = 0.0;
     int nz = 0;
     for (int j = 0; j < m; j++) {
@@ -323,7 +368,7 @@ static real barrier(const Space *s, const Iterate *it, real f, real mu) {
     return phi;
 }
 
-static real theta_of(const real *g) {
+static real theta_of(int m, const real *g) {
     real t = 0.0;
     for (int j = 0; j < m; j++) t += fabs(g[j]);
     return t;
@@ -337,18 +382,19 @@ typedef struct {
 
 /* the primal-dual system at one iterate: J^T = Q [R; 0], Sigma, the barrier gradient, the regularisation */
 typedef struct {
-    int nf, p;
+    int nf, m, p;
     real Q[NMAX * NMAX], R[MMAX * MMAX], sigma[NMAX], grad_phi[NMAX], dw, mu, tau;
 } System;
 
 typedef struct {
-    real mu, tau, dw_last;
+    real mu, tau, dw_last, mu_floor; /* mu_floor: IPOPT's tol / (barrier_tol_factor + 1) */
 } Barrier;
 
 static int system_prepare(const Space *s, const Iterate *it, real mu, real tau, System *k) {
-    int nf = s->nf;
+    const int nf = s->nf, m = s->m;
     real A[NMAX * MMAX];
     k->nf = nf;
+    k->m = m;
     k->p = nf - m;
     k->mu = mu;
     k->tau = tau;
@@ -364,7 +410,7 @@ static int system_prepare(const Space *s, const Iterate *it, real mu, real tau, 
 }
 
 /* R b' = b in place, R the m x m upper triangle of the QR of J^T */
-static void upper_solve(const real *R, real *b) {
+static void upper_solve(int m, const real *R, real *b) {
     for (int j = m - 1; j >= 0; j--) {
         for (int q = j + 1; q < m; q++) b[j] -= R[j * m + q] * b[q];
         b[j] /= R[j * m + j];
@@ -373,7 +419,7 @@ static void upper_solve(const real *R, real *b) {
 
 /* the reduced Hessian Z^T W Z and its right-hand side -Z^T (grad_phi + W Y py); 1 if not positive definite */
 static int reduced_solve(const System *k, const real *W, const real *py, real *pz) {
-    int nf = k->nf, p = k->p;
+    const int nf = k->nf, m = k->m, p = k->p;
     real Wy[NMAX], S[NMAX * NMAX], ypy[NMAX];
     for (int a = 0; a < nf; a++) {
         ypy[a] = 0.0;
@@ -404,7 +450,7 @@ static int reduced_solve(const System *k, const real *W, const real *py, real *p
 /* the step of W dx + J^T y+ = -grad_phi, J dx = -c (W = H + Sigma + dw I), and the bound multipliers'
  * steps; 1 when the reduced Hessian is not positive definite (the KKT matrix has the wrong inertia) */
 static int system_solve(const System *k, const Space *s, const Iterate *it, const real *c, Step *st) {
-    int nf = k->nf;
+    const int nf = k->nf, m = k->m;
     real py[MMAX], pz[NMAX], W[NMAX * NMAX], r[MMAX];
     for (int j = 0; j < m; j++) { /* R^T py = -c */
         py[j] = -c[j];
@@ -427,7 +473,7 @@ static int system_solve(const System *k, const Space *s, const Iterate *it, cons
             r[j] -= k->Q[a * nf + j] * wdx;
         }
     }
-    upper_solve(k->R, r);
+    upper_solve(m, k->R, r);
     for (int j = 0; j < m; j++) st->dy[j] = r[j] - it->y[j];
     for (int a = 0; a < nf; a++) {
         real mu = k->mu;
@@ -553,8 +599,8 @@ static int trial_point(Space *s, const real *p, const Iterate *it, const real *d
     slacks(s, trial);
     for (int k = 0; k < s->nf; k++)
         if (!(trial->sl[k] > 0 && trial->su[k] > 0)) return 0;
-    if (eval_fg(full_x(s, trial->x), p, &ft, trial->g)) return 0;
-    *tht = theta_of(trial->g);
+    if (eval_fg(s->ev, full_x(s, trial->x), p, &ft, trial->g)) return 0;
+    *tht = theta_of(s->m, trial->g);
     *pht = barrier(s, trial, ft, mu);
     return isfinite(*tht) && isfinite(*pht);
 }
@@ -564,6 +610,7 @@ static int trial_point(Space *s, const real *p, const Iterate *it, const real *d
 static real second_order_correction(Space *s, const real *p, const Iterate *it, const System *k, Filter *F,
                                     real alpha_test, real tht, Iterate *trial, Step *st) {
     real c_soc[MMAX], alpha = alpha_test, old = 0.0, pht;
+    const int m = s->m;
     Step soc;
     memcpy(c_soc, it->g, sizeof(real) * m);
     for (int count = 0; count < 4 && (count == 0 || tht <= 0.99 * old); count++) {
@@ -586,7 +633,7 @@ static real second_order_correction(Space *s, const real *p, const Iterate *it, 
 static real line_search(Space *s, const real *p, const Iterate *it, const System *k, Step *st, const Barrier *bp,
                         Filter *F, Iterate *trial) {
     real tht, pht, amax = fraction_to_boundary(s, it, st, bp->tau, 0);
-    F->theta = theta_of(it->g);
+    F->theta = theta_of(s->m, it->g);
     F->phi = barrier(s, it, it->f, bp->mu);
     F->dphi = 0.0;
     for (int q = 0; q < s->nf; q++) F->dphi += k->grad_phi[q] * st->dx[q];
@@ -610,29 +657,32 @@ static real line_search(Space *s, const real *p, const Iterate *it, const System
 static void multipliers_least_squares(const Space *s, Iterate *it) {
     System k; /* only its QR of J^T is used */
     real r[MMAX], big = 0.0;
+    const int m = s->m;
     memset(it->y, 0, sizeof(real) * m);
     if (system_prepare(s, it, 0.0, 0.99, &k)) return;
     for (int j = 0; j < m; j++) {
         r[j] = 0.0;
         for (int a = 0; a < s->nf; a++) r[j] -= k.Q[a * s->nf + j] * (it->gf[a] - it->zl[a] + it->zu[a]);
     }
-    upper_solve(k.R, r);
+    upper_solve(m, k.R, r);
     for (int j = 0; j < m; j++) big = fmax(big, fabs(r[j]));
     if (big <= 1e3) memcpy(it->y, r, sizeof(real) * m);
 }
 
 /* the start: x pushed inside, the bound multipliers and the constraint multipliers as IPOPT's */
 static int initialise(Space *s, const real *x0, const real *p, const real *lam_x0, const real *lam_g0, int warm,
-                      Iterate *it, Evals *e) {
+                      const real *opt, Iterate *it, Evals *e) {
+    real z_min = opt[OPT_WARM_START_MULT_BOUND_PUSH], z0 = opt[OPT_BOUND_MULT_INIT_VAL];
     for (int k = 0; k < s->nf; k++) {
         int i = s->idx[k];
         it->x[k] = x0[i];
-        it->zl[k] = warm ? fmax(fmax(0.0, -lam_x0[i]), 1e-6) : 1.0;
-        it->zu[k] = warm ? fmax(fmax(0.0, lam_x0[i]), 1e-6) : 1.0;
+        it->zl[k] = warm ? fmax(fmax(0.0, -lam_x0[i]), z_min) : z0;
+        it->zu[k] = warm ? fmax(fmax(0.0, lam_x0[i]), z_min) : z0;
     }
-    push_inside(s, warm ? 1e-6 : 1e-2, warm ? 1e-3 : 1e-2, it->x);
+    push_inside(s, opt[warm ? OPT_WARM_START_BOUND_PUSH : OPT_BOUND_PUSH],
+                opt[warm ? OPT_WARM_START_BOUND_FRAC : OPT_BOUND_FRAC], it->x);
     slacks(s, it);
-    for (int j = 0; j < m; j++) it->y[j] = warm ? lam_g0[j] : 0.0;
+    for (int j = 0; j < s->m; j++) it->y[j] = warm ? lam_g0[j] : 0.0;
     if (evaluate(s, p, it, e)) return 1;
     if (warm) return 0;
     multipliers_least_squares(s, it);
@@ -643,7 +693,7 @@ static int initialise(Space *s, const real *x0, const real *p, const real *lam_x
 static int update_barrier(const Space *s, const Iterate *it, Barrier *bp, int tiny) {
     int changed = 0;
     while ((tiny && !changed) || opt_error(s, it, bp->mu).scaled <= 10.0 * bp->mu) {
-        real next = fmax(1e-8 / 11.0, fmin(0.2 * bp->mu, pow(bp->mu, 1.5)));
+        real next = fmax(bp->mu_floor, fmin(0.2 * bp->mu, pow(bp->mu, 1.5)));
         if (next >= bp->mu) break;
         bp->mu = next;
         bp->tau = fmax(0.99, 1.0 - bp->mu);
@@ -661,7 +711,7 @@ static void take_step(const Space *s, Iterate *it, const Iterate *trial, const S
         it->zl[k] += az * st->dzl[k];
         it->zu[k] += az * st->dzu[k];
     }
-    for (int j = 0; j < m; j++) it->y[j] += alpha * st->dy[j];
+    for (int j = 0; j < s->m; j++) it->y[j] += alpha * st->dy[j];
     slacks(s, it);
     for (int k = 0; k < s->nf; k++) { /* kappa_sigma = 1e10 safeguard */
         if (s->hl[k]) it->zl[k] = fmax(fmin(it->zl[k], 1e10 * mu / it->sl[k]), mu / (1e10 * it->sl[k]));
@@ -672,14 +722,42 @@ static void take_step(const Space *s, Iterate *it, const Iterate *trial, const S
 static int tiny_step(const Space *s, const Iterate *it, const Step *st) {
     for (int k = 0; k < s->nf; k++)
         if (fabs(st->dx[k]) / (1.0 + fabs(it->x[k])) >= 10.0 * EPS) return 0;
-    return theta_of(it->g) < 1e-4;
+    return theta_of(s->m, it->g) < 1e-4;
 }
 
-static int converged(const Error e, real tol, real viol, real compl) {
-    return e.scaled <= tol && e.primal <= viol && e.compl <= compl && (tol < 1e-7 ? e.dual <= 1.0 : 1);
+/* IPOPT's convergence test (acceptable: its acceptable_* tolerances); no NLP scaling, so the unscaled
+ * errors are the scaled ones */
+static int converged(const Error e, const real *opt, int acceptable) {
+    if (acceptable)
+        return e.scaled <= opt[OPT_ACCEPTABLE_TOL] && e.dual <= opt[OPT_ACCEPTABLE_DUAL_INF_TOL]
+               && e.primal <= opt[OPT_ACCEPTABLE_CONSTR_VIOL_TOL] && e.compl <= opt[OPT_ACCEPTABLE_COMPL_INF_TOL];
+    return e.scaled <= opt[OPT_TOL] && e.dual <= opt[OPT_DUAL_INF_TOL] && e.primal <= opt[OPT_CONSTR_VIOL_TOL]
+           && e.compl <= opt[OPT_COMPL_INF_TOL];
+}
+
+/* IPOPT's gradient-based NLP scaling (its default nlp_scaling_method) at the start, x0 clipped into the
+ * bounds as CasADi passes it: the objective is scaled where the largest entry of its gradient over the
+ * free variables exceeds nlp_scaling_max_gradient, a residual where the largest of its Jacobian row's
+ * does. This solver does not scale, so where IPOPT would, it would not take IPOPT's iterates: 1, and the
+ * caller hands the solve to IPOPT. 0 also where the derivatives cannot be evaluated (IPOPT then does
+ * not scale either). */
+static int ipopt_would_scale(const Space *s, const real *x0, const real *p, const real *lbx, const real *ubx,
+                             real max_gradient, Evals *e) {
+    real xs[NMAX], big = 0.0;
+    for (int i = 0; i < s->n; i++) xs[i] = lbx[i] < ubx[i] ? fmin(fmax(x0[i], lbx[i]), ubx[i]) : lbx[i];
+    if (eval_first_derivatives(s->ev, xs, p, e)) return 0;
+    for (int k = 0; k < s->nf; k++) big = fmax(big, fabs(e->grad[s->idx[k]]));
+    if (big > max_gradient) return 1;
+    for (int j = 0; j < s->m; j++) {
+        big = 0.0;
+        for (int k = 0; k < s->nf; k++) big = fmax(big, fabs(e->J[j * s->n + s->idx[k]]));
+        if (big > max_gradient) return 1;
+    }
+    return 0;
 }
 
 static void write_out(const Space *s, const Iterate *it, const Evals *e, real *x, real *lam_x, real *lam_g) {
+    const int n = s->n, m = s->m;
     memcpy(x, s->xfull, sizeof(real) * n);
     for (int i = 0; i < n; i++) { /* a fixed variable's multiplier closes the stationarity condition */
         lam_x[i] = -e->grad[i];
@@ -692,45 +770,75 @@ static void write_out(const Space *s, const Iterate *it, const Evals *e, real *x
     memcpy(lam_g, it->y, sizeof(real) * m);
 }
 
-/* Solve from x0 (scaled), warm (1: from the multipliers lam_x0, lam_g0, mu 1e-4) or cold (mu 0.1).
- * Returns a VPP_IPM_* status and the iterations taken in *iterations. */
-int vpp_ipm_solve(const real *x0, const real *p, const real *lbx, const real *ubx, const real *lam_x0,
-                  const real *lam_g0, int warm, int max_iter, real *x, real *lam_x, real *lam_g, int *iterations) {
-    static Space s;
-    static Iterate it, trial;
-    static Evals e;
-    static Filter F;
-    static System sys;
+/* one call's solver state, allocated per call (nothing static: calls may run in parallel threads) */
+typedef struct {
+    Space s;
+    Iterate it, trial;
+    Evals e;
+    Filter F;
+    System sys;
+} Work;
+
+/* IPOPT's iteration from the initialised wk->it: a VPP_IPM_* status, the iterations in *iterations */
+static int iterate(Work *wk, const real *p, const real *opt, int max_iter, int *iterations) {
+    Space *s = &wk->s;
+    Iterate *it = &wk->it;
+    Filter *F = &wk->F;
     Step st;
-    Barrier bp = {warm ? 1e-4 : 0.1, 0.99, 0.0};
+    Barrier bp = {opt[OPT_MU_INIT], fmax(0.99, 1.0 - opt[OPT_MU_INIT]), 0.0, opt[OPT_TOL] / 11.0};
     int status = VPP_IPM_FAILED, acceptable_iters = 0, tiny = 0, iter = 0;
-    if (!ready && setup()) return VPP_IPM_SETUP;
-    make_space(lbx, ubx, &s);
-    bp.tau = fmax(0.99, 1.0 - bp.mu);
-    if (initialise(&s, x0, p, lam_x0, lam_g0, warm, &it, &e)) goto done;
-    memset(&F, 0, sizeof F);
-    F.theta_max = 1e4 * fmax(1.0, theta_of(it.g));
-    F.theta_min = 1e-4 * fmax(1.0, theta_of(it.g));
+    memset(F, 0, sizeof *F);
+    F->theta_max = 1e4 * fmax(1.0, theta_of(s->m, it->g));
+    F->theta_min = 1e-4 * fmax(1.0, theta_of(s->m, it->g));
     for (;; iter++) {
-        Error e0 = opt_error(&s, &it, 0.0);
-        if (converged(e0, 1e-8, 1e-4, 1e-4)) { status = VPP_IPM_SOLVED; break; }
-        acceptable_iters = converged(e0, 1e-6, 1e-2, 1e-2) ? acceptable_iters + 1 : 0;
-        if (acceptable_iters >= 15) { status = VPP_IPM_ACCEPTABLE; break; }
+        Error e0 = opt_error(s, it, 0.0);
+        if (converged(e0, opt, 0)) { status = VPP_IPM_SOLVED; break; }
+        acceptable_iters = converged(e0, opt, 1) ? acceptable_iters + 1 : 0;
+        if (acceptable_iters >= (int)opt[OPT_ACCEPTABLE_ITER]) { status = VPP_IPM_ACCEPTABLE; break; }
         if (iter >= max_iter) { status = VPP_IPM_MAX_ITER; break; }
-        if (update_barrier(&s, &it, &bp, tiny)) filter_reset(&F);
-        if (newton_step(&s, &it, &bp, &sys, &st)) break;
-        tiny = tiny_step(&s, &it, &st);
-        real alpha = tiny ? fraction_to_boundary(&s, &it, &st, bp.tau, 0)
-                          : line_search(&s, p, &it, &sys, &st, &bp, &F, &trial);
+        if (update_barrier(s, it, &bp, tiny)) filter_reset(F);
+        if (newton_step(s, it, &bp, &wk->sys, &st)) break;
+        tiny = tiny_step(s, it, &st);
+        real alpha = tiny ? fraction_to_boundary(s, it, &st, bp.tau, 0)
+                          : line_search(s, p, it, &wk->sys, &st, &bp, F, &wk->trial);
         if (alpha <= 0.0) break;
         if (tiny)
-            for (int k = 0; k < s.nf; k++) trial.x[k] = it.x[k] + alpha * st.dx[k];
-        take_step(&s, &it, &trial, &st, alpha, bp.mu, bp.tau);
-        if (evaluate(&s, p, &it, &e)) break;
+            for (int k = 0; k < s->nf; k++) wk->trial.x[k] = it->x[k] + alpha * st.dx[k];
+        take_step(s, it, &wk->trial, &st, alpha, bp.mu, bp.tau);
+        if (evaluate(s, p, it, &wk->e)) break;
     }
-done:
-    full_x(&s, it.x);
-    write_out(&s, &it, &e, x, lam_x, lam_g);
     *iterations = iter;
+    return status;
+}
+
+/* Solve from x0 (scaled), warm (1: from the multipliers lam_x0, lam_g0) or cold, following the IPOPT
+ * options opt[OPT_COUNT] (the warm or the cold solve's). Returns a VPP_IPM_* status and the iterations
+ * taken in *iterations; x, lam_x and lam_g are written unless the status is VPP_IPM_SETUP. */
+int vpp_ipm_solve(const real *x0, const real *p, const real *lbx, const real *ubx, const real *lam_x0,
+                  const real *lam_g0, int warm, int max_iter, const real *opt, real *x, real *lam_x, real *lam_g,
+                  int *iterations) {
+    Eval ev;
+    Work *wk;
+    int status = VPP_IPM_FAILED;
+    *iterations = 0;
+    if (eval_open(&ev)) return VPP_IPM_SETUP;
+    if (!(wk = calloc(1, sizeof *wk))) {
+        eval_close(&ev);
+        return VPP_IPM_SETUP;
+    }
+    make_space(&ev, lbx, ubx, opt[OPT_BOUND_RELAX_FACTOR], &wk->s);
+    if (ipopt_would_scale(&wk->s, x0, p, lbx, ubx, opt[OPT_NLP_SCALING_MAX_GRADIENT], &wk->e)) {
+        status = VPP_IPM_IPOPT_WOULD_SCALE; /* nothing solved: x is the start, no multipliers */
+        memcpy(x, x0, sizeof(real) * ev.n);
+        memset(lam_x, 0, sizeof(real) * ev.n);
+        memset(lam_g, 0, sizeof(real) * ev.m);
+    } else {
+        if (!initialise(&wk->s, x0, p, lam_x0, lam_g0, warm, opt, &wk->it, &wk->e))
+            status = iterate(wk, p, opt, max_iter, iterations);
+        full_x(&wk->s, wk->it.x);
+        write_out(&wk->s, &wk->it, &wk->e, x, lam_x, lam_g);
+    }
+    free(wk);
+    eval_close(&ev);
     return status;
 }

@@ -15,13 +15,61 @@ a point fails, its status comes from IPOPT as before.
 from __future__ import annotations
 
 import ctypes
+import threading
+from collections import Counter
 from dataclasses import dataclass
 
 import numpy as np
 
 #: ipm.c's status codes, named as IPOPT's return statuses where they mean the same
 STATUS = {0: "Solve_Succeeded", 1: "Solved_To_Acceptable_Level", -1: "Maximum_Iterations_Exceeded",
-          -2: "Search_Direction_Becomes_Too_Small", -3: "Invalid_Problem_Definition"}
+          -2: "Search_Direction_Becomes_Too_Small", -3: "Invalid_Problem_Definition", -4: "IPOPT_Would_Scale"}
+#: the status of a solve that :file:`ipm.c` hands to IPOPT before iterating, because IPOPT's
+#: gradient-based NLP scaling would act at its start (ipm.c does not scale, so it would not follow IPOPT)
+WOULD_SCALE = STATUS[-4]
+
+#: the IPOPT options :file:`ipm.c` follows, in the order of its ``opt[]`` argument, with IPOPT 3.14's
+#: defaults (IPOPT's options reference); the values of a solve come from its IPOPT options (:func:`options`)
+OPTIONS = {
+    "tol": 1e-8, "dual_inf_tol": 1.0, "constr_viol_tol": 1e-4, "compl_inf_tol": 1e-4,
+    "acceptable_tol": 1e-6, "acceptable_iter": 15, "acceptable_dual_inf_tol": 1e10,
+    "acceptable_constr_viol_tol": 1e-2, "acceptable_compl_inf_tol": 1e-2, "mu_init": 0.1,
+    "bound_push": 1e-2, "bound_frac": 1e-2, "bound_mult_init_val": 1.0, "warm_start_bound_push": 1e-3,
+    "warm_start_bound_frac": 1e-3, "warm_start_mult_bound_push": 1e-3, "bound_relax_factor": 1e-8,
+    "nlp_scaling_max_gradient": 100.0,
+}
+#: IPOPT options that change nothing ipm.c computes (output, and the iteration limit, an argument of its own)
+_IGNORED = {"print_level", "sb", "print_time", "max_iter"}
+#: IPOPT option values ipm.c is written for (IPOPT's defaults, or the warm start it implements)
+_FIXED = {"nlp_scaling_method": "gradient-based", "mu_strategy": "monotone", "hessian_approximation": "exact",
+          "fixed_variable_treatment": "make_parameter", "warm_start_init_point": ("no", "yes")}
+
+
+def options(ipopt_options: dict, *, warm: bool) -> np.ndarray:
+    """:data:`OPTIONS` as ipm.c's ``opt[]`` for a solve with the CasADi nlpsol options ``ipopt_options``
+    (``"ipopt.tol"`` and the like; :mod:`vpp.solve.equilibrium`'s, so that both solvers have one home).
+    ``warm``: the options are a warm start's (``warm_start_init_point = yes``). Raises ValueError for an
+    IPOPT option ipm.c does not follow, so that one cannot be set for IPOPT alone."""
+    values = dict(OPTIONS)
+    for key, value in ipopt_options.items():
+        name = key.removeprefix("ipopt.")
+        if name in _IGNORED:
+            continue
+        if name in values:
+            values[name] = float(value)
+        elif name in _FIXED and (value in _FIXED[name] if isinstance(_FIXED[name], tuple) else value == _FIXED[name]):
+            continue
+        else:
+            raise ValueError(f"{key} = {value!r}: the compiled solver (ipm.c) does not follow this IPOPT option")
+    if (ipopt_options.get("ipopt.warm_start_init_point", "no") == "yes") != warm:
+        raise ValueError(f"ipopt.warm_start_init_point must be {'yes' if warm else 'no'} for a "
+                         f"{'warm' if warm else 'cold'} solve")
+    return np.array([values[name] for name in OPTIONS], dtype=float)
+
+
+#: solves of this process by ipm.c's status (e.g. how many it handed to IPOPT: :data:`WOULD_SCALE`)
+counts: Counter = Counter()
+_counts_lock = threading.Lock()
 
 
 @dataclass
@@ -37,20 +85,31 @@ class IpmResult:
 
 
 class CompiledIpm:
-    """``vpp_ipm_solve`` of the shared library at ``path`` for ``nx`` variables and ``ng`` residuals."""
+    """``vpp_ipm_solve`` of the shared library at ``path`` for ``nx`` variables and ``ng`` residuals,
+    following the IPOPT options ``cold`` and ``warm`` (:func:`options`; default IPOPT's own).
 
-    def __init__(self, path: str, nx: int, ng: int):
+    Reentrant: each call has its own state (ipm.c allocates it per call), and ctypes releases Python's
+    lock for the call, so threads may solve with one object at once."""
+
+    def __init__(self, path: str, nx: int, ng: int, cold: dict | None = None, warm: dict | None = None):
         fn = ctypes.CDLL(path).vpp_ipm_solve  # AttributeError: a library without the solver
         fn.restype = ctypes.c_int
-        fn.argtypes = [ctypes.c_void_p] * 6 + [ctypes.c_int] * 2 + [ctypes.c_void_p] * 4
+        fn.argtypes = [ctypes.c_void_p] * 6 + [ctypes.c_int] * 2 + [ctypes.c_void_p] * 5
         self._fn, self.nx, self.ng = fn, nx, ng
+        self._cold = options(cold or {}, warm=False)
+        self._warm = options(warm if warm is not None else {"ipopt.warm_start_init_point": "yes"}, warm=True)
 
     def __call__(self, x0, p, lbx, ubx, lam_x0=None, lam_g0=None, *, max_iter: int = 300) -> IpmResult:
         """Solve the scaled NLP from ``x0``; warm (IPOPT's warm start) when both multipliers are given."""
         warm = lam_x0 is not None and lam_g0 is not None
         ins = [np.ascontiguousarray(a, dtype=float) for a in
                (x0, p, lbx, ubx, lam_x0 if warm else np.zeros(self.nx), lam_g0 if warm else np.zeros(self.ng))]
-        x, lam_x, lam_g, it = np.empty(self.nx), np.empty(self.nx), np.empty(self.ng), ctypes.c_int(0)
-        code = self._fn(*(a.ctypes.data for a in ins), int(warm), int(max_iter), x.ctypes.data, lam_x.ctypes.data,
-                        lam_g.ctypes.data, ctypes.addressof(it))
-        return IpmResult(STATUS.get(code, f"ipm status {code}"), code in (0, 1), x, lam_x, lam_g, it.value)
+        opt = self._warm if warm else self._cold
+        x, lam_x, lam_g = np.full(self.nx, np.nan), np.full(self.nx, np.nan), np.full(self.ng, np.nan)
+        it = ctypes.c_int(0)
+        code = self._fn(*(a.ctypes.data for a in ins), int(warm), int(max_iter), opt.ctypes.data, x.ctypes.data,
+                        lam_x.ctypes.data, lam_g.ctypes.data, ctypes.addressof(it))
+        status = STATUS.get(code, f"ipm status {code}")
+        with _counts_lock:
+            counts[status] += 1
+        return IpmResult(status, code in (0, 1), x, lam_x, lam_g, it.value)
