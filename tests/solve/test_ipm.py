@@ -131,3 +131,86 @@ def test_without_the_fallback_the_compiled_solvers_failure_is_returned(cache):
     _, gives_up, lbx, ubx, x0 = _giving_up_at_45_deg()
     s = solve_point(gives_up, 12 * KNOT, (1.0, 0.0), lbx, ubx, x0, ipopt_fallback=False)
     assert not s.success and s.status == "Search_Direction_Becomes_Too_Small" and s.iterations == 3
+
+
+def test_its_options_are_the_ipopt_options_of_the_same_solve():
+    """ipm.c's opt[] comes from the IPOPT options (one home): the values set there, IPOPT's defaults
+    elsewhere; an IPOPT option it does not follow is refused rather than set for IPOPT alone."""
+    from vpp.solve import ipm as ipm_module
+    from vpp.solve.equilibrium import IPOPT_WARM
+
+    names = list(ipm_module.OPTIONS)
+    cold = dict(zip(names, ipm_module.options(IPOPT_COMMON, warm=False)))
+    warm = dict(zip(names, ipm_module.options(IPOPT_COMMON | IPOPT_WARM, warm=True)))
+    assert cold["tol"] == IPOPT_COMMON["ipopt.tol"] and cold["acceptable_tol"] == IPOPT_COMMON["ipopt.acceptable_tol"]
+    assert cold["mu_init"] == 0.1 and warm["mu_init"] == IPOPT_WARM["ipopt.mu_init"]  # IPOPT's default cold
+    assert warm["warm_start_bound_push"] == IPOPT_WARM["ipopt.warm_start_bound_push"]
+    assert cold["nlp_scaling_max_gradient"] == 100.0  # IPOPT 3.14's default
+    with pytest.raises(ValueError, match="ipopt.mu_strategy"):
+        ipm_module.options(IPOPT_COMMON | {"ipopt.mu_strategy": "adaptive"}, warm=False)
+    with pytest.raises(ValueError, match="warm_start_init_point"):
+        ipm_module.options(IPOPT_COMMON, warm=True)
+
+
+def test_a_looser_tolerance_set_in_the_ipopt_options_stops_it_sooner(circle):
+    """The tolerance reaches ipm.c: loosened, the same solve stops earlier, as IPOPT's does."""
+    tight = CompiledIpm(circle, 2, 1, IPOPT_COMMON)([1.5, 0.2], [1.0], [0, 0], [2, 2])
+    loose_options = IPOPT_COMMON | {"ipopt.tol": 1e-2, "ipopt.constr_viol_tol": 1e-2, "ipopt.compl_inf_tol": 1e-2}
+    loose = CompiledIpm(circle, 2, 1, loose_options)([1.5, 0.2], [1.0], [0, 0], [2, 2])
+    x, st = _ipopt_with(circle, loose_options, [1.5, 0.2], 1.0)
+    assert tight.success and loose.success
+    assert loose.iterations < tight.iterations
+    assert loose.iterations == st["iter_count"]
+    np.testing.assert_allclose(loose.x, x, atol=1e-9)
+
+
+def _ipopt_with(lib, options, x0, p):
+    s = ca.nlpsol("s", "ipopt", lib, options)
+    r = s(x0=x0, p=p, lbx=[0, 0], ubx=[2, 2], lbg=0, ubg=0)
+    return np.asarray(r["x"]).ravel(), s.stats()
+
+
+@pytest.fixture
+def steep_circle(cache):
+    """The circle problem with the objective times 150: its gradient (150, 150) exceeds IPOPT's
+    nlp_scaling_max_gradient (100), so IPOPT scales the objective by 100/150."""
+    x, p = ca.SX.sym("x", 2), ca.SX.sym("p")
+    nlp = ca.Function("nlp", [x, p], [-150 * (x[0] + x[1]), ca.vertcat(x[0] ** 2 + x[1] ** 2 - p)],
+                      ["x", "p"], ["f", "g"])
+    return str(cc.build_library(ca.nlpsol("steep", "ipopt", nlp, IPOPT_COMMON), "steep_test"))
+
+
+def test_where_ipopt_would_scale_it_hands_the_solve_over(steep_circle, circle):
+    r = CompiledIpm(steep_circle, 2, 1, IPOPT_COMMON)([1.5, 0.2], [1.0], [0, 0], [2, 2])
+    assert r.status == "IPOPT_Would_Scale" and not r.success and r.iterations == 0
+    np.testing.assert_array_equal(r.x, [1.5, 0.2])  # not solved: the start
+    # with the threshold above the gradient it iterates (and finds the same optimum as the unscaled circle)
+    r = CompiledIpm(steep_circle, 2, 1, IPOPT_COMMON | {"ipopt.nlp_scaling_max_gradient": 200.0})(
+        [1.5, 0.2], [1.0], [0, 0], [2, 2])
+    assert r.success
+    np.testing.assert_allclose(r.x, [math.sqrt(0.5)] * 2, atol=1e-8)
+    # a Jacobian row over the threshold counts too: the residual x0^2 + x1^2 - p has gradient 2 x = (3.0, 0.4)
+    r = CompiledIpm(circle, 2, 1, IPOPT_COMMON | {"ipopt.nlp_scaling_max_gradient": 2.9})([1.5, 0.2], [1.0], [0, 0], [2, 2])
+    assert r.status == "IPOPT_Would_Scale"
+
+
+def test_the_scaling_check_is_at_the_start_clipped_into_the_bounds(circle):
+    """CasADi clips x0 into the bounds before IPOPT sees it: a start at x0 = 5 (outside [0, 2]) has the
+    residual gradient 2 * 2 = 4 there, not 10."""
+    ipm = CompiledIpm(circle, 2, 1, IPOPT_COMMON | {"ipopt.nlp_scaling_max_gradient": 5.0})
+    assert ipm([5.0, 0.2], [1.0], [0, 0], [2, 2]).status != "IPOPT_Would_Scale"
+    ipm = CompiledIpm(circle, 2, 1, IPOPT_COMMON | {"ipopt.nlp_scaling_max_gradient": 3.9})
+    assert ipm([5.0, 0.2], [1.0], [0, 0], [2, 2]).status == "IPOPT_Would_Scale"
+
+
+def test_solve_point_hands_a_solve_ipopt_would_scale_to_ipopt_even_without_the_fallback(cache):
+    from vpp.solve.equilibrium import IPOPT_WARM
+
+    eq, _, lbx, ubx, x0 = _giving_up_at_45_deg()
+    tiny = IPOPT_COMMON | {"ipopt.nlp_scaling_max_gradient": 1e-6}  # every start would be scaled
+    scaled = dataclasses.replace(eq, ipm=CompiledIpm(eq.library, NX, eq.n_g, tiny, tiny | IPOPT_WARM))
+    ref = solve_point(dataclasses.replace(eq, ipm=None), 12 * KNOT, (1.0, 0.0), lbx, ubx, x0)
+    for fallback in (True, False):
+        s = solve_point(scaled, 12 * KNOT, (1.0, 0.0), lbx, ubx, x0, ipopt_fallback=fallback)
+        assert s.success and s.status == ref.status and s.iterations == ref.iterations
+        np.testing.assert_array_equal(s.x, ref.x)

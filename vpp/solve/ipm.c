@@ -10,14 +10,21 @@
  * barrier update (kappa_mu 0.2, theta_mu 1.5, kappa_eps 10), the fraction-to-the-boundary rule,
  * inertia correction of the Hessian (delta_w), the filter line search with Armijo switching, second-order
  * corrections (max 4, kappa_soc 0.99), the filter reset heuristic and obj_max_inc, the kappa_sigma
- * safeguard of the bound multipliers, and the scaled optimality error with IPOPT's tolerances (tol 1e-8,
- * acceptable 1e-6 over 15 iterations). Left out: the restoration phase (where IPOPT would enter it this
+ * safeguard of the bound multipliers, and the scaled optimality error with IPOPT's tolerances. The
+ * tolerances, the initial barrier parameter, the bound pushes and the scaling threshold are arguments
+ * (opt[], OPT_*), filled by vpp/solve/ipm.py from the same IPOPT options IPOPT is given, so that they have
+ * one home. Left out: the restoration phase (where IPOPT would enter it this
  * solver gives up, status VPP_IPM_FAILED: the caller then runs IPOPT from the same start, or tries the
  * point's next start where it has one, vpp.solve.row.solve_with_retries), the watchdog,
  * the regularisation of a singular constraint Jacobian (gives up likewise), IPOPT's gradient-based NLP
- * scaling (inactive on this NLP, which is scaled to order one) and the damping of one-sided bounds (every
- * variable of the equilibrium has two). Measured on the YD-41's 411 solves of its default polar: the same
- * iteration count as IPOPT at every solve and the same point to 5e-8 (benchmarks/README.md).
+ * scaling (checked at each start instead: where IPOPT would scale, this solver does not iterate and
+ * returns VPP_IPM_IPOPT_WOULD_SCALE, and the caller hands the solve to IPOPT) and the damping of
+ * one-sided bounds (every variable of the equilibrium has two). Measured on the YD-41's 411 solves of
+ * its default polar: the same iteration count as IPOPT at every solve and the same point to 5e-8
+ * (benchmarks/README.md).
+ *
+ * Reentrant: a call allocates its own evaluation buffers and solver state (Eval, Work) and frees them
+ * before it returns; nothing is static, so threads may call it at once on one library.
  *
  * The Newton step is computed by the null-space method on dense matrices: J^T = Q [R; 0] by
  * Householder reflections, the reduced Hessian Z^T W Z factorised by Cholesky (positive definite if
