@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 from pathlib import Path
 
 import numpy as np
@@ -60,9 +61,9 @@ def test_compiled_solver_is_cached_and_gives_the_sx_iterates(cache):
     # the same graph in C: same iterates to rounding, same iteration count
     assert c.iterations == sx.iterations
     np.testing.assert_allclose(c.x, sx.x, rtol=1e-9, atol=1e-12)
-    # no build leftovers: the library, the boat's trace record (vpp/solve/trace_cache.py) and the
-    # structure's remembered library key (vpp.solve.compile.remember_key)
-    assert sorted(p.suffix for p in cache.iterdir()) == [".npz", ".so", ".txt"]
+    # no build leftovers: the library and its hash record, the boat's trace record
+    # (vpp/solve/trace_cache.py) and the structure's remembered library key (vpp.solve.compile.remember_key)
+    assert sorted(p.suffix for p in cache.iterdir()) == [".npz", ".sha256", ".so", ".txt"]
     assert Path(eq.library).name in [p.name for p in cache.iterdir()]
 
 
@@ -141,7 +142,8 @@ def test_an_unloadable_library_falls_back_to_sx_with_a_warning(cache, monkeypatc
     with cc.compile_policy("always"):
         build_equilibrium(YD41, YD41.sail_set("upwind"))
     cache.mkdir(parents=True, exist_ok=True)  # remember_key may have made it
-    (cache / f"vpp_nlp_{keys[0]}.so").write_bytes(b"not a shared library")  # e.g. a truncated copy
+    (cache / f"vpp_nlp_{keys[0]}.so").write_bytes(b"not a shared library")  # e.g. built for another platform
+    (cache / f"vpp_nlp_{keys[0]}.sha256").write_text(hashlib.sha256(b"not a shared library").hexdigest())
     with cc.compile_policy("auto"), pytest.warns(RuntimeWarning, match="cannot load this compiled NLP"):
         eq = build_equilibrium(YD41, YD41.sail_set("upwind"))
     assert eq.library is None

@@ -21,21 +21,42 @@ functions directly (:mod:`vpp.solve.ipm`), so that a solve need not pay IPOPT's 
 The cache (``$VPP_CACHE_DIR``, default ``~/.cache/vpp``) holds one shared library per structure, named by
 the SHA-256 of the lifted NLP function's generated C source, the model-source hash
 (:func:`vpp.model_options.model_source_hash`, which covers the solver's source), the CasADi version and
-the compiler flags. A library is
-written to a temporary name and renamed, so a concurrent or interrupted build never leaves a half
-library under the cache name. Without a C compiler (``$CC``, ``gcc`` or ``cc`` on the PATH) the SX
-virtual machine is used.
+the compiler flags. Without a C compiler (``$CC``, ``gcc`` or ``cc`` on the PATH) the SX virtual
+machine is used.
+
+The cache holds only what this program built, and nothing is loaded from it unchecked:
+
+- the folder must be owned by the user and not writable by group or others (:func:`trusted_folder`;
+  it is created ``0700``), else it is not used (one warning; SX);
+- a key is letters, digits and ``_`` (:func:`library_path`), so that no key names a file outside it;
+- each library's SHA-256 is recorded beside it when it is built (``vpp_nlp_<key>.sha256``) and checked
+  before the library is loaded (:func:`cached_library`): a library without its record, with another
+  content (planted, truncated, flipped) or not owned by the user is removed with one warning and
+  rebuilt, never loaded. The check and the load are two steps: a file replaced between them (by the
+  owner of the folder) is not detected;
+- a build runs in a private folder ``.build-*`` (``0700``) locked while it runs; a build killed
+  before its end leaves that folder to the next build, which removes it (:func:`_sweep_builds`). The
+  compiler runs in a process group of its own under a small supervisor (:data:`_SUPERVISOR`) that
+  kills the group when the building process dies, even by SIGKILL, so no compiler outlives its build;
+- the library and its record are written under temporary names and renamed (record first), so a
+  concurrent or interrupted build never leaves a half library under the cache name.
 """
 
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import hashlib
 import os
 import re
 import shutil
+import signal
+import stat
 import subprocess
+import sys
 import tempfile
+import threading
+import time
 import warnings
 from pathlib import Path
 
@@ -93,6 +114,93 @@ def cache_dir() -> Path:
     return Path(os.environ.get("VPP_CACHE_DIR") or Path.home() / ".cache" / "vpp")
 
 
+_KEY = re.compile(r"[A-Za-z0-9_]{1,64}")  #: a library key: no separator, no dot, so no path out of the folder
+_warned: set[str] = set()  # warnings given once per process (by their text)
+_warn_lock = threading.Lock()
+
+
+def warn_once(message: str) -> None:
+    """A RuntimeWarning with ``message``, the first time this process meets it."""
+    with _warn_lock:
+        if message in _warned:
+            return
+        _warned.add(message)
+    warnings.warn(message, RuntimeWarning, stacklevel=3)
+
+
+def trusted_folder(create: bool = False) -> Path | None:
+    """:func:`cache_dir` where code may be loaded from it: a folder owned by this user that group and
+    others cannot write; None where it does not exist (``create``: made ``0700`` first) or is not such a
+    folder (with one warning, and the SX virtual machine is used)."""
+    folder = cache_dir()
+    if create:
+        with contextlib.suppress(OSError):
+            folder.mkdir(parents=True, exist_ok=True, mode=0o700)
+    try:
+        st = folder.stat()
+    except OSError:
+        return None
+    if not stat.S_ISDIR(st.st_mode):
+        return None
+    if st.st_uid != os.getuid() or st.st_mode & (stat.S_IWGRP | stat.S_IWOTH):
+        warn_once(f"{folder}: not using this compiled-library folder: it must be owned by you (uid {os.getuid()}) "
+                  f"and not writable by group or others (it is uid {st.st_uid}, mode {stat.filemode(st.st_mode)}); "
+                  "chmod go-w it or set VPP_CACHE_DIR. Using CasADi's SX virtual machine")
+        return None
+    return folder
+
+
+def library_path(key: str, folder: Path | None = None) -> Path:
+    """The library of ``key`` in ``folder`` (default :func:`cache_dir`). Raises ValueError for a key that
+    is not letters, digits and ``_`` (it could name a file elsewhere, e.g. ``x/../../evil``)."""
+    if not isinstance(key, str) or not _KEY.fullmatch(key):
+        raise ValueError(f"library key {key!r}: not a key of the compiled-library cache (letters, digits, _)")
+    return (folder or cache_dir()) / f"vpp_nlp_{key}.so"
+
+
+def _record_path(library: Path) -> Path:
+    return library.with_suffix(".sha256")
+
+
+def _sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+_verified: dict[tuple, bool] = {}  # (path, device, inode, size, mtime) -> whether its content matched
+
+
+def verified(library: Path) -> bool:
+    """Whether ``library`` is a file of this user, not writable by others, whose SHA-256 is the one
+    recorded when it was built; once per process for one unchanged file."""
+    try:
+        st = library.stat()
+        recorded = _record_path(library).read_text(encoding="ascii")[:100].strip()
+    except (OSError, UnicodeDecodeError):
+        return False
+    if not stat.S_ISREG(st.st_mode) or st.st_uid != os.getuid() or st.st_mode & (stat.S_IWGRP | stat.S_IWOTH):
+        return False
+    ident = (str(library), st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns)
+    if ident not in _verified:
+        try:
+            _verified[ident] = _sha256_file(library) == recorded
+        except OSError:
+            return False
+    return _verified[ident]
+
+
+_damaged: set[str] = set()  # keys whose library was found damaged and removed by this process
+
+
+def damaged(key: str) -> bool:
+    """Whether this process found the library of ``key`` damaged (and removed it): it is rebuilt even
+    under the policy ``auto``, which builds nothing else."""
+    return key in _damaged
+
+
 def library_key(nlp: ca.Function, model_hash: str) -> str:
     """Cache key of an NLP function ``(x, p) -> (f, g)``: SHA-256 over its generated C source, the
     model-source hash, the CasADi version and :data:`CFLAGS` (first 24 hex digits).
@@ -134,9 +242,11 @@ def remembered_key(fingerprint: str) -> str | None:
     """The library key remembered for a lifted-graph fingerprint (:func:`vpp.solve.lift.lifted_structure`)
     under the present build identity, or None. Lifting and keying a graph costs three times what
     fingerprinting it does, so each structure is lifted once per installation."""
+    if trusted_folder() is None:
+        return None
     try:
-        key = _key_path(fingerprint).read_text().strip()
-    except OSError:
+        key = _key_path(fingerprint).read_text()[:100].strip()
+    except (OSError, UnicodeDecodeError):
         return None
     return key if len(key) == 24 and all(c in "0123456789abcdef" for c in key) else None
 
@@ -146,8 +256,9 @@ def remember_key(fingerprint: str, key: str) -> None:
     written only costs the next run a lift)."""
     from vpp.io.atomic import atomic_write_text
 
+    if trusted_folder(create=True) is None:
+        return
     try:
-        cache_dir().mkdir(parents=True, exist_ok=True)
         atomic_write_text(_key_path(fingerprint), key)
     except OSError:
         pass
@@ -155,14 +266,30 @@ def remember_key(fingerprint: str, key: str) -> None:
 
 def any_cached() -> bool:
     """Whether the cache holds any library (if not, the policy ``auto`` need not compute a key)."""
-    folder = cache_dir()
-    return folder.is_dir() and any(folder.glob("vpp_nlp_*.so"))
+    folder = trusted_folder()
+    return folder is not None and any(folder.glob("vpp_nlp_*.so"))
 
 
 def cached_library(key: str) -> Path | None:
-    """The cached library for ``key``, or None when it has not been built."""
-    path = cache_dir() / f"vpp_nlp_{key}.so"
-    return path if path.is_file() else None
+    """The cached library for ``key``, verified (module notes); None when it has not been built, or
+    when what is under its name is not what this program built there: that file is removed, with one
+    warning, and :func:`damaged` tells the caller to rebuild it. Raises ValueError for a key that is
+    not a key (:func:`library_path`)."""
+    folder = trusted_folder()
+    if folder is None:
+        return None
+    path = library_path(key, folder)
+    if not os.path.lexists(path):
+        return None
+    if verified(path):
+        return path
+    warn_once(f"{path}: this compiled NLP is not the one built here (its content does not match the hash "
+              "recorded when it was built, or it has no record): removed, and rebuilt")
+    for f in (path, _record_path(path)):
+        with contextlib.suppress(OSError):
+            f.unlink()
+    _damaged.add(key)
+    return None
 
 
 #: the functions of an IPOPT solver's NLP that a library holds (what ``generate_dependencies`` writes; IPOPT
@@ -170,9 +297,9 @@ def cached_library(key: str) -> Path | None:
 LIBRARY_FUNCTIONS = ("nlp", "nlp_f", "nlp_g", "nlp_grad", "nlp_grad_f", "nlp_jac_g", "nlp_hess_l")
 
 
-def generate_c(solver: ca.Function, filename: str) -> None:
-    """Write ``solver``'s NLP functions (:data:`LIBRARY_FUNCTIONS`) as C into ``filename`` (in the working
-    directory), each SX function with its common subexpressions eliminated first (``cse``).
+def generate_c(solver: ca.Function, filename: str, folder: Path) -> Path:
+    """Write ``solver``'s NLP functions (:data:`LIBRARY_FUNCTIONS`) as C into ``folder / filename`` (its
+    path returned), each SX function with its common subexpressions eliminated first (``cse``).
 
     ``generate_dependencies`` writes the same functions as the derivatives came out of the algorithmic
     differentiation, with repeated subexpressions; eliminating them takes the YD-41 upwind NLP's
@@ -190,9 +317,9 @@ def generate_c(solver: ca.Function, filename: str) -> None:
             ins = f.sx_in()
             f = ca.Function(name, ins, f.call(ins), f.name_in(), f.name_out(), {"cse": True})
         gen.add(f)
-    gen.generate()
-    path = Path(filename)
+    path = Path(gen.generate(f"{folder}{os.sep}"))  # into the folder, not the working directory (threads)
     path.write_text(one_dimensional_splines(path.read_text()))
+    return path
 
 
 def one_dimensional_splines(source: str) -> str:
@@ -203,35 +330,121 @@ def one_dimensional_splines(source: str) -> str:
 
 
 def build_library(solver: ca.Function, key: str) -> Path | None:
-    """Generate the C of ``solver``'s NLP functions, compile it and store it under ``key``; the path,
-    or None (the caller then solves on SX) when there is no compiler, the cache folder cannot be
-    written or the compiler fails; the last two with a warning that says why."""
+    """Generate the C of ``solver``'s NLP functions, compile it and store it under ``key`` with its
+    SHA-256 record (module notes); the path, or None (the caller then solves on SX) when there is no
+    compiler, the cache folder cannot be written or is not trusted, or the compiler fails; the last
+    three with a warning that says why."""
     cc = compiler()
     if cc is None:
         return None
-    folder = cache_dir()
-    final = folder / f"vpp_nlp_{key}.so"
+    folder = trusted_folder(create=True)
+    if folder is None:
+        if cache_dir().is_dir():  # not trusted: trusted_folder has said so
+            return None
+        warnings.warn(f"{cache_dir()}: cannot store the compiled NLP there (cannot create the folder); set "
+                      "VPP_CACHE_DIR to a writable folder. Using CasADi's SX virtual machine", RuntimeWarning,
+                      stacklevel=3)
+        return None
+    final = library_path(key, folder)
     try:
-        folder.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryDirectory(dir=folder, prefix=".build-") as tmp:
-            src = Path(tmp) / f"vpp_nlp_{key}.c"
-            cwd = os.getcwd()
-            os.chdir(tmp)  # the code generator writes into the working directory
-            try:
-                generate_c(solver, src.name)
-            finally:
-                os.chdir(cwd)
-            lib = Path(tmp) / final.name
-            r = subprocess.run([cc, *CFLAGS, str(src), str(IPM_SOURCE), str(BOOR_SOURCE), "-o", str(lib), "-lm"],
-                               capture_output=True, text=True)
-            if r.returncode != 0:
-                why = (r.stderr.strip().splitlines() or [f"exit {r.returncode}"])[-1]
+        _sweep_builds(folder)
+        with _build_folder(folder) as tmp:
+            src = generate_c(solver, f"vpp_nlp_{key}.c", tmp)
+            lib = tmp / final.name
+            code, err = run_compiler([cc, *CFLAGS, str(src), str(IPM_SOURCE), str(BOOR_SOURCE), "-o", str(lib), "-lm"])
+            if code != 0:
+                why = (err.strip().splitlines() or [f"exit {code}"])[-1]
                 warnings.warn(f"{cc} could not compile the NLP ({why}); using CasADi's SX virtual machine",
                               RuntimeWarning, stacklevel=3)
                 return None
+            os.chmod(lib, 0o700)
+            record = tmp / "record.sha256"
+            record.write_text(_sha256_file(lib), encoding="ascii")
+            os.replace(record, _record_path(final))  # the record first: a library never has a stale one
             os.replace(lib, final)
     except OSError as e:
         warnings.warn(f"{folder}: cannot store the compiled NLP there ({e.strerror or e}); set VPP_CACHE_DIR to a "
                       "writable folder. Using CasADi's SX virtual machine", RuntimeWarning, stacklevel=3)
         return None
+    _damaged.discard(key)
     return final
+
+
+_BUILD_PREFIX = ".build-"
+_LOCK_NAME = ".lock"
+STALE_SECONDS = 10.0  #: an unlocked build folder younger than this may be one being set up: left alone
+
+
+@contextlib.contextmanager
+def _build_folder(folder: Path):
+    """A private folder (``0700``) under ``folder`` for one build, locked (``flock``) while it runs and
+    removed at its end; one whose build was killed is removed by the next build (:func:`_sweep_builds`)."""
+    tmp = Path(tempfile.mkdtemp(dir=folder, prefix=_BUILD_PREFIX))
+    fd = None
+    try:
+        fd = os.open(tmp / _LOCK_NAME, os.O_CREAT | os.O_RDWR, 0o600)
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield tmp
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+        if fd is not None:
+            os.close(fd)
+
+
+def _sweep_builds(folder: Path) -> None:
+    """Remove the build folders under ``folder`` that no build holds: their build was killed."""
+    for tmp in folder.glob(f"{_BUILD_PREFIX}*"):
+        try:
+            if time.time() - tmp.stat().st_mtime < STALE_SECONDS and not (tmp / _LOCK_NAME).exists():
+                continue
+            fd = os.open(tmp / _LOCK_NAME, os.O_CREAT | os.O_RDWR, 0o600)
+        except OSError:
+            continue
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:  # a running build holds it
+            os.close(fd)
+            continue
+        shutil.rmtree(tmp, ignore_errors=True)
+        os.close(fd)
+
+
+#: runs ``argv[2:]`` (the compiler) in the supervisor's own process group (it is started as a session
+#: leader), and kills that group, compiler children (cc1, as, ld) included, when the process that started
+#: it (pid ``argv[1]``) dies: Linux's parent-death signal (prctl PR_SET_PDEATHSIG) reaches it even
+#: after a SIGKILL of the parent, which no handler of the parent's could
+_SUPERVISOR = r"""
+import ctypes, os, signal, sys
+def end(*_):
+    os.killpg(0, signal.SIGKILL)
+signal.signal(signal.SIGTERM, end)
+try:
+    ctypes.CDLL(None).prctl(1, int(signal.SIGTERM))
+except (AttributeError, OSError):
+    pass
+if os.getppid() != int(sys.argv[1]):
+    end()
+pid = os.fork()
+if pid == 0:
+    try:
+        os.execvp(sys.argv[2], sys.argv[2:])
+    finally:
+        os._exit(127)
+sys.exit(os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]) % 256)
+"""
+
+
+def run_compiler(command: list[str]) -> tuple[int, str]:
+    """Run ``command`` under :data:`_SUPERVISOR`; (exit code, stderr). Interrupted (Ctrl-C, or any
+    exception while it waits) the compiler's whole process group is killed before the exception goes on."""
+    proc = subprocess.Popen([sys.executable, "-S", "-c", _SUPERVISOR, str(os.getpid()), *command],
+                            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    try:
+        _, err = proc.communicate()
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+        raise
+    return proc.returncode, err

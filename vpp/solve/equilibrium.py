@@ -300,7 +300,7 @@ def _compiled(trace: Callable, trace_inputs: tuple | None = None):
         key = cc.library_key(lifted, model_source_hash())
         cc.remember_key(fingerprint, key)
     lib = cc.cached_library(key)
-    if lib is None and rule == "always":
+    if lib is None and (rule == "always" or cc.damaged(key)):  # a damaged library is rebuilt, whatever the rule
         if lifted is None:
             lifted = lift_constants(nlp, nlp.nnz_in(1))[0]
         lib = cc.build_library(ca.nlpsol("vpp_cold", "ipopt", lifted, IPOPT_COMMON), key)
