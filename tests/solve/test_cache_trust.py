@@ -207,3 +207,84 @@ def test_a_new_cache_folder_is_private(tmp_path, monkeypatch):
     monkeypatch.setenv("VPP_CACHE_DIR", str(tmp_path / "new" / "cache"))
     folder = cc.trusted_folder(create=True)
     assert folder is not None and folder.stat().st_mode & 0o777 == 0o700
+
+
+def _processes_naming(text: str) -> dict[int, int]:
+    """{pid: process group} of the processes whose command line contains ``text`` (Linux /proc)."""
+    found = {}
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            if text in (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace"):
+                found[int(entry.name)] = os.getpgid(int(entry.name))
+        except (OSError, ProcessLookupError):
+            continue
+    return found
+
+
+def _wait_for(condition, seconds: float, step: float = 0.1):
+    """Poll ``condition()`` until it is true or ``seconds`` have passed; its last value."""
+    import time
+
+    end = time.monotonic() + seconds
+    while not (value := condition()) and time.monotonic() < end:
+        time.sleep(step)
+    return value
+
+
+@pytest.mark.skipif(not Path("/proc/self/cmdline").exists(), reason="needs Linux /proc to find the compiler")
+def test_sigkill_during_compile_leaves_no_compiler_and_the_next_build_sweeps_its_folder(tmp_path):
+    import signal
+    import sys
+
+    folder = tmp_path / "cache"
+    env = os.environ | {"VPP_CACHE_DIR": str(folder), "PYTHONPATH": str(Path(__file__).resolve().parents[2])}
+    root = Path(__file__).resolve().parents[2]
+    vpp_run = subprocess.Popen([sys.executable, "-m", "vpp.cli", "polar", str(root / "configs" / "yd41.yaml"),
+                                "--compile", "--tws", "10", "--twa", "90", "--out", str(tmp_path / "out"), "--quiet"],
+                               env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        # the compiler proper (cc1) compiling the generated source in the build folder
+        compiling = _wait_for(lambda: {p: g for p, g in _processes_naming(str(folder)).items()
+                                       if p != vpp_run.pid and "cc1" in Path(f"/proc/{p}/comm").read_text()}, 120)
+        assert compiling, "the compiler never started"
+        groups = set(_processes_naming(str(folder)).values()) - {os.getpgid(vpp_run.pid)}
+    finally:
+        vpp_run.send_signal(signal.SIGKILL)
+        vpp_run.wait()
+    assert groups  # the compiler runs in a group of its own
+
+    def left():
+        return {p for p, g in _processes_naming(str(folder)).items() if g in groups}
+
+    _wait_for(lambda: not left(), 10)  # the supervisor's parent-death signal, then its kill of the group
+    assert not left(), "compiler processes outlived the killed build"
+    builds = list(folder.glob(".build-*"))
+    assert builds  # SIGKILL gave no chance to clean up: the folder is the next build's to remove
+    for b in builds:  # as if the kill were longer ago than a build takes to set up
+        os.utime(b, (0, 0))
+    mp = pytest.MonkeyPatch()
+    mp.setenv("VPP_CACHE_DIR", str(folder))
+    try:
+        cc._sweep_builds(folder)
+    finally:
+        mp.undo()
+    assert not list(folder.glob(".build-*"))
+
+
+def test_a_running_build_folder_is_not_swept(tmp_path):
+    """Another process's build in progress holds its folder's lock: the sweep leaves it."""
+    import fcntl
+
+    folder = tmp_path / "cache"
+    folder.mkdir(mode=0o700)
+    with cc._build_folder(folder) as running:
+        os.utime(running, (0, 0))
+        cc._sweep_builds(folder)  # flock is per open file description: the sweep's own open finds it held
+        assert running.is_dir()
+        fd = os.open(running / ".lock", os.O_RDWR)
+        with pytest.raises(OSError):
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        os.close(fd)
+    assert not running.exists()  # removed at its end
