@@ -44,6 +44,7 @@ import time
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -329,7 +330,14 @@ def _library_solvers(lib: str) -> tuple[ca.Function, ca.Function]:
 
 
 def _solvers(lib):
-    """(cold, warm) IPOPT solvers on the library ``lib``; None (with a warning) if it does not load."""
+    """(cold, warm) IPOPT solvers on the library ``lib``; None (with a warning) if it does not load, or
+    if it is no longer the library that was verified and built here (IPOPT loads it by path, later)."""
+    from vpp.solve import compile as cc
+
+    if not cc.verified(Path(lib)):
+        warnings.warn(f"{lib}: this compiled NLP changed on disk since it was checked; not loading it",
+                      RuntimeWarning, stacklevel=4)
+        return None
     try:
         return (ca.nlpsol("vpp_cold", "ipopt", str(lib), IPOPT_COMMON),
                 ca.nlpsol("vpp_warm", "ipopt", str(lib), IPOPT_COMMON | IPOPT_WARM))

@@ -10,6 +10,13 @@ it stops without a solution the caller runs IPOPT from the same start
 next start is tried instead (:func:`vpp.solve.row.solve_with_retries`): IPOPT from the same start
 converged once in 227 tries on 30 ORC boats there. Its omissions cost time, and where every start of
 a point fails, its status comes from IPOPT as before.
+
+Its tolerances, initial barrier parameters, bound pushes and NLP-scaling threshold are IPOPT's options
+of the same solve (:func:`options`, from :data:`vpp.solve.equilibrium.IPOPT_COMMON` and ``IPOPT_WARM``),
+passed to each call. IPOPT scales the NLP where a gradient at the start exceeds
+``nlp_scaling_max_gradient``; :file:`ipm.c` does not scale, so it checks that condition per solve and
+returns :data:`WOULD_SCALE` without iterating, and the solve goes to IPOPT (``benchmarks/ipm_scaling.py``
+counts how often). Reentrant: every call allocates its own state, so threads may call one library at once.
 """
 
 from __future__ import annotations
