@@ -5,7 +5,11 @@ Reports per boat the largest |delta boat speed| [kn] over all points (grid, beat
 status and IPOPT iteration count agrees, and both solve times (the compiled one includes gcc). Target:
 |delta boat speed| <= 0.005 kn at every point.
 
-Run:  .venv/bin/python benchmarks/compiled_unchanged.py [configs/x.yaml ...]
+Run:  .venv/bin/python benchmarks/compiled_unchanged.py [configs/x.yaml ...] [--cache DIR]
+
+``--cache DIR``: compile into (and reuse the libraries of) ``DIR`` instead of a fresh temporary folder,
+e.g. ``~/.cache/vpp``, so that libraries built before are not compiled again (the compiled time then
+excludes gcc).
 """
 
 from __future__ import annotations
@@ -21,7 +25,7 @@ ROOT = Path(__file__).resolve().parents[1]
 TOLERANCE_KN = 0.005
 
 
-def main(paths):
+def main(paths, cache_folder: str | None = None):
     import os
 
     import vpp
@@ -30,7 +34,7 @@ def main(paths):
 
     worst = 0.0
     with tempfile.TemporaryDirectory(prefix="vpp-cache-") as cache:
-        os.environ["VPP_CACHE_DIR"] = cache
+        os.environ["VPP_CACHE_DIR"] = cache_folder or cache
         for path in paths:
             boat = vpp.load_boat(path)
             res, secs = {}, {}
@@ -52,4 +56,10 @@ def main(paths):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:] or sorted(str(p) for p in (ROOT / "configs").glob("*.yaml"))))
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("paths", nargs="*")
+    ap.add_argument("--cache", help="library folder to compile into and reuse (default: a fresh temporary one)")
+    args = ap.parse_args()
+    sys.exit(main(args.paths or sorted(str(p) for p in (ROOT / "configs").glob("*.yaml")), args.cache))
