@@ -1,0 +1,184 @@
+"""One design session of the app: a boat file, its sliders, and the polars of the designs moved from it.
+
+Everything here goes through the public API: the boat file is read and validated as ``vpp polar``
+reads it, a design is the file with the sliders' dotted-path overrides applied by
+:func:`vpp.studies.batch.validate_variant` (the batch's own mechanism), its polar is
+:func:`vpp.solve_polar` under the compile policy of the session (``always``: the boat's structure
+compiled once, then every design of it re-solved on that library), and the figures are those of
+:mod:`vpp.studies.allowances` and :func:`vpp.sensitivity`. No web framework is imported here, so the
+session is tested without one.
+
+A polar is solved by one thread at a time (:attr:`Design.lock`); the few most recent designs are
+kept, so the page's download of what it shows is the polar it drew, not a second solve.
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+import threading
+import time
+from collections import OrderedDict
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from vpp.app.sliders import LINKED_NONE, Slider, overrides, sliders_for
+from vpp.errors import InputError
+
+#: polars kept for downloads and the base overlay
+KEEP = 8
+
+#: download formats: name -> what the page calls it (the writers are :data:`vpp.io.polar_io.WRITERS`)
+EXPORTS = {"csv": "polar CSV", "table": "ORC-style table", "json": "JSON", "expedition": "Expedition",
+           "opencpn": "OpenCPN", "qtvlm": "qtVlm .pol"}
+
+
+@dataclass(frozen=True)
+class Solved:
+    """A design and its polar."""
+
+    key: str
+    overrides: dict
+    data: dict  #: the boat-file mapping with the overrides applied
+    polar: object  #: :class:`vpp.solve.result.Polar`
+    seconds: float  #: wall time of the solve [s]
+
+
+def _finite(v) -> float | None:
+    v = float(v)
+    return round(v, 6) if math.isfinite(v) else None
+
+
+class Design:
+    """The session: ``path`` (a boat file), the grid (``tws`` [kn], ``twa`` [deg]; None: the file's)
+    and the compile policy of the solves (:func:`vpp.solve.compile.compile_policy`; None: as set)."""
+
+    def __init__(self, path, tws=None, twa=None, compile_rule: str | None = "always"):
+        from vpp.config import boat_from_dict
+        from vpp.config.load import read_yaml
+
+        self.path = str(path)
+        self.data, _ = read_yaml(path)
+        self.base_boat = boat_from_dict(self.data, source=self.path).boat  # a bad file fails here, once
+        self.sliders: tuple[Slider, ...] = sliders_for(self.data)
+        self.tws, self.twa, self.compile_rule = tws, twa, compile_rule
+        self.lock = threading.Lock()
+        self._kept: OrderedDict[str, Solved] = OrderedDict()
+
+    # ------------------------------------------------------------------ solving
+    def design(self, values: dict | None) -> tuple[str, dict, object]:
+        """(key, overrides, boat) of the slider ``values``; :class:`InputError` for a bad value or a
+        design the loader refuses (the message names the field)."""
+        from vpp.studies.batch import canonical_json, validate_variant
+
+        ov = overrides(self.sliders, values or {})
+        if not ov:
+            return "base", {}, self.base_boat
+        try:
+            v = validate_variant("design", ov, self.data)
+        except InputError as e:
+            raise InputError(str(e).removeprefix("variant 'design': "), field=e.field) from None
+        return canonical_json(ov), ov, v.boat
+
+    def solve(self, values: dict | None = None) -> Solved:
+        """The polar of the design at slider ``values`` (kept: solved once per design)."""
+        from vpp.solve import solve_polar
+        from vpp.solve.compile import compile_policy
+        from vpp.studies.batch import apply_overrides
+
+        key, ov, boat = self.design(values)
+        with self.lock:
+            if key in self._kept:
+                self._kept.move_to_end(key)
+                return self._kept[key]
+            t0 = time.perf_counter()
+            with compile_policy(self.compile_rule):
+                polar = solve_polar(boat, self.tws, self.twa, jobs=1)
+            got = Solved(key, ov, apply_overrides(self.data, ov), polar, time.perf_counter() - t0)
+            self._kept[key] = got
+            while len(self._kept) > KEEP:
+                self._kept.popitem(last=False)
+            return got
+
+    # ------------------------------------------------------------------ what the page shows
+    def state(self) -> dict:
+        """The page's start: boat name, sliders, downloads."""
+        return {"boat": self.base_boat.name, "file": Path(self.path).name,
+                "sliders": [s.as_dict() for s in self.sliders], "exports": EXPORTS}
+
+    def result(self, values: dict | None = None) -> dict:
+        """The polar of a design as the page draws it (:func:`polar_figures`), with its overrides."""
+        s = self.solve(values)
+        return {"key": s.key, "overrides": s.overrides, "solve_seconds": round(s.seconds, 4),
+                **polar_figures(s.polar)}
+
+    def export(self, values: dict | None, fmt: str) -> tuple[str, bytes]:
+        """(file name, content) of the design's polar in ``fmt`` (:data:`EXPORTS`), written by the
+        project's writer (:func:`vpp.io.polar_io.write_polar`)."""
+        from vpp.io.polar_io import slug, write_polar
+
+        if fmt not in EXPORTS:
+            raise InputError(f"format = {str(fmt)[:40]!r}: must be one of {', '.join(EXPORTS)}", field="format")
+        s = self.solve(values)
+        stem = slug(s.polar.boat_name) + ("" if s.key == "base" else "_design")
+        with tempfile.TemporaryDirectory(prefix="vpp-app-") as tmp:
+            try:
+                (path,) = write_polar(s.polar, tmp, [fmt], stem=stem)
+            except ValueError as e:  # a navigation format that cannot hold this polar (failed points)
+                raise InputError(f"format = {fmt}: {e}", field="format") from None
+            return path.name, path.read_bytes()
+
+    def sensitivity(self, values: dict | None = None) -> dict:
+        """The tornado of the design at ``values``: :func:`vpp.sensitivity` of every slider's path, per
+        1 % change, per TWS (beat and run VMG [kn], windward/leeward and circular-random allowance [s/NM]).
+
+        Where the displacement is a slider, the volume moves with it (:data:`LINKED_NONE`), as it does
+        on the slider; the tornado's polar is then that of the file without its volume (the loader
+        derives it from the mass) and is solved here."""
+        from vpp import sensitivity
+        from vpp.solve.compile import compile_policy
+        from vpp.studies.batch import apply_overrides, get_path, parse_path
+
+        s = self.solve(values)
+        data, polar = dict(s.data), s.polar
+        linked = [p for s_ in self.sliders for p in LINKED_NONE.get(s_.path, ())]
+        if any(get_path(data, parse_path(p)) is not None for p in linked):
+            data, polar = apply_overrides(data, {p: None for p in linked}), None
+        with self.lock, compile_policy(self.compile_rule):
+            sens = sensitivity(data, [sl.path for sl in self.sliders], self.tws, self.twa, per=0.01,
+                               polar=polar, jobs=1)
+        cols = ("d_beat_vmg_kn_per", "d_run_vmg_kn_per", "d_wl_s_per_nm_per", "d_cr_s_per_nm_per")
+        rows = [{"tws": _finite(r["tws_kn"]), "param": str(r["param"]), **{c: _finite(r[c]) for c in cols}}
+                for r in sens.summary.to_dict(orient="records")]
+        return {"key": s.key, "per": 0.01, "rows": rows}
+
+
+def polar_figures(polar) -> dict:
+    """A polar as the page draws it: per TWS the curve (grid, beat and run points by TWA; a failed point
+    is ``null``, never left out), the beat and run angle and VMG, the windward/leeward and
+    circular-random allowances [s/NM] (:func:`vpp.studies.allowances.course_allowances`)."""
+    from vpp.io.polar_table import PolarGrid
+    from vpp.studies.allowances import course_allowances
+
+    df = polar.table
+    courses = course_allowances(PolarGrid.from_dataframe(df)).set_index("tws_kn")
+    curves = []
+    for t, grp in df.groupby("tws_kn", sort=True):
+        grp = grp.sort_values("twa_deg")
+        pts = [{"twa": _finite(r["twa_deg"]), "speed": _finite(r["boat_speed_kn"]) if r["status"] == "ok" else None,
+                "point": str(r["point"]), "sail_set": str(r["sail_set"]), "status": str(r["status"])}
+               for r in grp.to_dict(orient="records")]
+        figs = {}
+        for kind in ("beat", "run"):
+            row = grp[(grp["point"] == kind) & (grp["status"] == "ok")]
+            figs[kind] = ({"twa": _finite(row["twa_deg"].iloc[0]), "vmg": _finite(abs(row["vmg_kn"].iloc[0])),
+                           "speed": _finite(row["boat_speed_kn"].iloc[0])} if len(row) else None)
+        c = courses.loc[t] if t in courses.index else None
+        curves.append({"tws": _finite(t), "points": pts, **figs,
+                       "wl_s_per_nm": _finite(c["windward_leeward_s_per_nm"]) if c is not None else None,
+                       "cr_s_per_nm": _finite(c["circular_random_s_per_nm"]) if c is not None else None})
+    return {"boat": polar.boat_name, "failed": int(polar.n_failed), "curves": curves,
+            "warnings": [str(w) for w in polar.meta.get("warnings", [])],
+            "max_speed": _finite(np.nanmax(df["boat_speed_kn"].to_numpy(float))) if df["status"].eq("ok").any() else 0}
