@@ -8,7 +8,7 @@ STAMP  := $(VENV)/.installed
 CC_FOUND := $(shell command -v $${CC:-gcc} 2>/dev/null || command -v cc 2>/dev/null)
 COMPILE  := $(if $(CC_FOUND),--compile,--no-compile)
 
-.PHONY: test lint polar accuracy bench clean
+.PHONY: test test-browser lint polar accuracy bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -23,6 +23,15 @@ lint: $(STAMP)
 
 test: lint
 	MPLBACKEND=Agg $(BIN)/python -m pytest
+
+# the design app's tests in a real browser (docs/APP.md): Debian's chromium (apt, where it is missing), the
+# app extra and Playwright from PyPI; never `playwright install`, which would download a browser of its own
+SUDO := $(if $(filter 0,$(shell id -u)),,sudo)
+test-browser: $(STAMP)
+	command -v chromium >/dev/null 2>&1 || { $(SUDO) apt-get update -qq && \
+		DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium; }
+	$(BIN)/python -m pip install --quiet -e ".[app,app-test]"
+	VPP_REQUIRE_BROWSER=1 VPP_CHROMIUM="$$(command -v chromium)" MPLBACKEND=Agg $(BIN)/python -m pytest tests/app
 
 polar: $(STAMP)
 	MPLBACKEND=Agg $(BIN)/vpp polar configs/yd41.yaml $(COMPILE)

@@ -1,6 +1,7 @@
 """Fixtures of the app's tests: a live server in a thread, and Debian's chromium driven by Playwright.
 
-The ``browser`` tests skip, saying why, where Playwright or ``/usr/bin/chromium`` is absent; with
+The ``browser`` tests run with ``-m browser`` or under ``make test-browser`` (``make test`` skips
+them). They skip, saying why, where Playwright or ``/usr/bin/chromium`` is absent; with
 ``VPP_REQUIRE_BROWSER=1`` (``make test-browser``) they fail instead, so CI never passes by skipping.
 Playwright's own browser download (``playwright install``) is never used: the machine has no internet
 at run time and Debian's chromium is the one a user here has.
@@ -26,6 +27,16 @@ TWA = [52.0, 90.0, 150.0]
 
 def pytest_configure(config):
     config.addinivalue_line("markers", "browser: drives Debian's chromium through Playwright (make test-browser)")
+
+
+def pytest_collection_modifyitems(config, items):
+    """The browser tests run when asked for (``-m browser``, or ``make test-browser``), not in ``make test``."""
+    if "browser" in (config.getoption("-m") or "") or os.environ.get("VPP_REQUIRE_BROWSER") == "1":
+        return
+    skip = pytest.mark.skip(reason="a browser test: `make test-browser` (or pytest -m browser) runs it")
+    for item in items:
+        if "browser" in item.keywords:
+            item.add_marker(skip)
 
 
 def _missing(reason: str):
@@ -66,7 +77,6 @@ class LiveServer:
 
 @pytest.fixture(scope="module")
 def design():
-    pytest.importorskip("starlette", reason="the app extra is not installed (pip install -e '.[app]')")
     from vpp.app.design import Design
 
     return Design(ROOT / "configs" / "yd41.yaml", TWS, TWA, compile_rule=None)
@@ -74,6 +84,7 @@ def design():
 
 @pytest.fixture(scope="module")
 def live(design):
+    pytest.importorskip("starlette", reason="the app extra is not installed (pip install -e '.[app]')")
     pytest.importorskip("uvicorn", reason="the app extra is not installed (pip install -e '.[app]')")
     from vpp.app.server import create_app
 

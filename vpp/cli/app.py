@@ -52,10 +52,10 @@ def app(boat_file, host, port, tws_text, twa_text, open_browser, compile_nlp):
     from vpp.app.design import Design
     from vpp.cli.options import parse_grid
 
-    create_app, uvicorn = _web_parts()
     tws = parse_grid(tws_text, "--tws", 1, 60, "kn") if tws_text else None
     twa = parse_grid(twa_text, "--twa", 25, 180, "deg") if twa_text else None
-    design = Design(boat_file, tws, twa, compile_rule(compile_nlp) or "always")
+    design = Design(boat_file, tws, twa, compile_rule(compile_nlp) or "always")  # a bad file fails first
+    create_app, uvicorn = _web_parts()
     _check_port_free(host, port)
     url = f"http://{host}:{port}/"
     click.echo(f"{design.base_boat.name}: solving the base design (the first solve of a new structure compiles it)")

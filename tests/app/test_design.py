@@ -1,0 +1,101 @@
+"""The app's session without a browser: sliders, overrides, the polar figures and downloads.
+
+Expected values come from the boat file edited by the test and solved by :func:`vpp.solve_polar`, or
+from hand calculation; never from the app's own code path."""
+
+from __future__ import annotations
+
+import pytest
+import yaml
+
+from tests.app.conftest import ROOT, TWA, TWS
+from vpp.app.sliders import SPAN, check_value, overrides, sliders_for
+from vpp.errors import InputError
+
+YD41 = yaml.safe_load((ROOT / "configs" / "yd41.yaml").read_text())
+
+
+def test_sliders_are_the_main_particulars_set_in_the_file():
+    got = {s.path: (s.lo, s.base, s.hi) for s in sliders_for(YD41)}
+    # yd41.yaml: P 16.6 m, one headsail, two spinnakers, crew 882 kg; ranges +-20 % by hand
+    assert got["rig.P"] == pytest.approx((13.28, 16.6, 19.92))
+    assert got["stability.crew_mass"] == pytest.approx((705.6, 882, 1058.4))
+    assert "sails.headsails[0].area" in got and "sails.headsails[1].area" not in got
+    assert "sails.spinnakers[1].area" in got
+    assert {"hull.displacement", "hull.bwl", "keel.span", "rig.E", "rig.I", "rig.J", "sails.main.area"} <= set(got)
+
+
+def test_a_particular_the_file_leaves_to_estimation_has_no_slider():
+    data = yaml.safe_load((ROOT / "configs" / "yd41.yaml").read_text())
+    del data["stability"]["crew_mass"]
+    assert "stability.crew_mass" not in {s.path for s in sliders_for(data)}
+
+
+def test_a_value_outside_the_range_names_the_slider_the_value_and_the_range():
+    (p,) = [s for s in sliders_for(YD41) if s.path == "rig.P"]
+    assert check_value(p, 16.6 * (1 + SPAN)) == pytest.approx(19.92)
+    for bad in (20.0, 13.0, "tall", None, float("nan")):
+        with pytest.raises(InputError, match=r"^rig.P = .*: must be a number between 13.28 and 19.92 m"):
+            check_value(p, bad)
+
+
+def test_overrides_leave_out_the_files_values_and_move_the_volume_with_the_displacement():
+    sl = sliders_for(YD41)
+    assert overrides(sl, {"rig.P": 16.6}) == {}
+    assert overrides(sl, {"rig.P": 17.0, "keel.span": 1.9}) == {"rig.P": 17.0}
+    assert overrides(sl, {"hull.displacement": 7000}) == {"hull.displacement": 7000.0, "hull.volume": None}
+    with pytest.raises(InputError, match=r"'hull.volume': not a slider of this boat"):
+        overrides(sl, {"hull.volume": 6.0})
+
+
+def test_a_heavier_design_is_refused_by_no_loader_check_and_displaces_more(design):
+    _, ov, boat = design.design({"hull.displacement": 7000})
+    # the loader derived the canoe body from the mass: rho (Vc + appendages) = 7000 kg, so Vc grew by
+    # 500 kg / 1025 kg/m^3 from that of 6500 kg
+    _, _, base = design.design({})
+    assert boat.hull.displacement == pytest.approx(7000)
+    assert boat.hull.volume - base.hull.volume == pytest.approx(500 / 1025, rel=0.05)
+
+
+def test_a_design_the_loader_refuses_is_one_line_naming_the_field(design):
+    with pytest.raises(InputError, match=r"^keel.span = 2.2: hull.tc \+ keel.span = 2.60 m exceeds hull.draft"):
+        design.design({"keel.span": 2.2})
+
+
+def test_the_polar_figures_are_those_of_vpp_polar_on_the_edited_file(design, tmp_path):
+    import vpp
+
+    got = design.result({"stability.crew_mass": 1000})
+    data = yaml.safe_load((ROOT / "configs" / "yd41.yaml").read_text())
+    data["stability"]["crew_mass"] = 1000
+    (tmp_path / "b.yaml").write_text(yaml.safe_dump(data))
+    table = vpp.solve_polar(vpp.load_boat(tmp_path / "b.yaml"), TWS, TWA).table
+    for c in got["curves"]:
+        rows = table[table["tws_kn"] == c["tws"]]
+        beat = rows[rows["point"] == "beat"].iloc[0]
+        assert c["beat"]["vmg"] == pytest.approx(beat["vmg_kn"], abs=1e-5)
+        run = rows[rows["point"] == "run"].iloc[0]
+        assert c["run"]["vmg"] == pytest.approx(abs(run["vmg_kn"]), abs=1e-5)
+        # windward/leeward allowance by hand: half a mile each way at the beat and run VMG
+        assert c["wl_s_per_nm"] == pytest.approx(0.5 * (3600 / beat["vmg_kn"] + 3600 / abs(run["vmg_kn"])), rel=1e-5)
+        assert len(c["points"]) == len(rows)
+
+
+def test_more_crew_weight_makes_the_beat_no_slower(design):
+    base, heavy = design.result({}), design.result({"stability.crew_mass": 1050})
+    for b, h in zip(base["curves"], heavy["curves"]):
+        assert h["beat"]["vmg"] >= b["beat"]["vmg"] - 1e-6
+    assert heavy["curves"][-1]["beat"]["vmg"] > base["curves"][-1]["beat"]["vmg"]  # 20 kn: stability-limited
+
+
+def test_a_design_is_solved_once_and_downloaded_as_drawn(design):
+    a = design.solve({"rig.J": 5.3})
+    assert design.solve({"rig.J": 5.3}) is a
+    name, content = design.export({"rig.J": 5.3}, "csv")
+    from vpp.io.polar_io import polar_csv_text
+
+    assert name == "YD-41_design.csv" and content.decode() == polar_csv_text(a.polar)
+    name, content = design.export({}, "expedition")
+    assert name == "YD-41.expedition.txt" and content.startswith(b"!Expedition")
+    with pytest.raises(InputError, match=r"^format = 'png': must be one of csv, table, json"):
+        design.export({}, "png")
