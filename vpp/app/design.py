@@ -22,8 +22,6 @@ from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-
 from vpp.app.sliders import LINKED_NONE, Slider, overrides, sliders_for
 from vpp.errors import InputError
 
@@ -163,22 +161,22 @@ def polar_figures(polar) -> dict:
     from vpp.studies.allowances import course_allowances
 
     df = polar.table
-    courses = course_allowances(PolarGrid.from_dataframe(df)).set_index("tws_kn")
-    curves = []
-    for t, grp in df.groupby("tws_kn", sort=True):
-        grp = grp.sort_values("twa_deg")
-        pts = [{"twa": _finite(r["twa_deg"]), "speed": _finite(r["boat_speed_kn"]) if r["status"] == "ok" else None,
-                "point": str(r["point"]), "sail_set": str(r["sail_set"]), "status": str(r["status"])}
-               for r in grp.to_dict(orient="records")]
-        figs = {}
-        for kind in ("beat", "run"):
-            row = grp[(grp["point"] == kind) & (grp["status"] == "ok")]
-            figs[kind] = ({"twa": _finite(row["twa_deg"].iloc[0]), "vmg": _finite(abs(row["vmg_kn"].iloc[0])),
-                           "speed": _finite(row["boat_speed_kn"].iloc[0])} if len(row) else None)
-        c = courses.loc[t] if t in courses.index else None
-        curves.append({"tws": _finite(t), "points": pts, **figs,
-                       "wl_s_per_nm": _finite(c["windward_leeward_s_per_nm"]) if c is not None else None,
-                       "cr_s_per_nm": _finite(c["circular_random_s_per_nm"]) if c is not None else None})
-    return {"boat": polar.boat_name, "failed": int(polar.n_failed), "curves": curves,
-            "warnings": [str(w) for w in polar.meta.get("warnings", [])],
-            "max_speed": _finite(np.nanmax(df["boat_speed_kn"].to_numpy(float))) if df["status"].eq("ok").any() else 0}
+    cols = ["tws_kn", "twa_deg", "boat_speed_kn", "vmg_kn", "point", "sail_set", "status"]
+    rows = df[cols].sort_values(["tws_kn", "twa_deg"], kind="stable").to_dict(orient="records")  # one pass
+    courses = {r["tws_kn"]: r for r in course_allowances(PolarGrid.from_dataframe(df)).to_dict(orient="records")}
+    curves: dict[float, dict] = {}
+    for r in rows:
+        c = curves.setdefault(r["tws_kn"], {"tws": _finite(r["tws_kn"]), "points": [], "beat": None, "run": None})
+        ok = r["status"] == "ok"
+        c["points"].append({"twa": _finite(r["twa_deg"]), "speed": _finite(r["boat_speed_kn"]) if ok else None,
+                            "point": str(r["point"]), "sail_set": str(r["sail_set"]), "status": str(r["status"])})
+        if ok and r["point"] in ("beat", "run") and c[r["point"]] is None:
+            c[r["point"]] = {"twa": _finite(r["twa_deg"]), "vmg": _finite(abs(r["vmg_kn"])),
+                             "speed": _finite(r["boat_speed_kn"])}
+    for t, c in curves.items():
+        a = courses.get(t, {})
+        c["wl_s_per_nm"] = _finite(a.get("windward_leeward_s_per_nm", math.nan))
+        c["cr_s_per_nm"] = _finite(a.get("circular_random_s_per_nm", math.nan))
+    speeds = [p["speed"] for c in curves.values() for p in c["points"] if p["speed"] is not None]
+    return {"boat": polar.boat_name, "failed": int(polar.n_failed), "curves": list(curves.values()),
+            "warnings": [str(w) for w in polar.meta.get("warnings", [])], "max_speed": max(speeds, default=0.0)}
