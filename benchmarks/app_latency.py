@@ -3,7 +3,9 @@
 Serves a boat (default ``configs/yd41.yaml`` on its own grid: 9 TWS x 8 TWA plus the beat and run, every
 sail set) as ``vpp app`` does, on the compiled library of its structure in the user's cache
 (``~/.cache/vpp``, or ``$VPP_CACHE_DIR``; built first when absent, not timed), then drags the ``rig.P``
-slider to ``--moves`` positions one after another. For each move the page records the time from the
+slider to ``--moves`` positions one after another. The libraries are linked into a private cache folder
+without the user's trace cache (``vpp_trace_*``): every design is traced afresh, as a design never
+solved before is (a second run of the same positions would otherwise find the first run's traces). For each move the page records the time from the
 slider's ``change`` event (the mouse released) to the frame after the new polar is drawn; the server's
 own solve time is reported beside it. Each position is a new design (nothing is answered from the
 session's kept polars). Prints every move, the median and the largest, and ``os.getloadavg()``.
@@ -27,6 +29,19 @@ from tests.app.conftest import CHROMIUM, LiveServer  # noqa: E402
 from tests.app.test_browser import SOLVED_NEW, drag_slider  # noqa: E402
 
 
+def _private_cache() -> None:
+    """``$VPP_CACHE_DIR`` = a new folder holding links to the user's libraries and their keys, no traces."""
+    import tempfile
+
+    from vpp.solve.compile import cache_dir
+
+    src, dst = cache_dir(), Path(tempfile.mkdtemp(prefix="vpp-app-bench-"))
+    for f in src.glob("vpp_*"):
+        if not f.name.startswith("vpp_trace_"):
+            (dst / f.name).symlink_to(f)
+    os.environ["VPP_CACHE_DIR"] = str(dst)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("boat", nargs="?", default=str(ROOT / "configs" / "yd41.yaml"))
@@ -34,6 +49,7 @@ def main(argv=None) -> int:
     ap.add_argument("--no-compile", action="store_true", help="CasADi's virtual machine instead of the library")
     args = ap.parse_args(argv)
 
+    _private_cache()
     from playwright.sync_api import sync_playwright
 
     from vpp.app.design import Design
