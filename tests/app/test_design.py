@@ -99,3 +99,22 @@ def test_a_design_is_solved_once_and_downloaded_as_drawn(design):
     assert name == "YD-41.expedition.txt" and content.startswith(b"!Expedition")
     with pytest.raises(InputError, match=r"^format = 'png': must be one of csv, table, json"):
         design.export({}, "png")
+
+
+def test_the_tornado_agrees_with_differences_of_the_apps_own_polars():
+    """Each bar is vpp.sensitivity's implicit-function derivative per 1 %; a central difference of two
+    designs 1 % either side, solved in full, gives it independently (the IFT is exact to first order, so
+    they agree to the curvature over +-1 %, a few per cent of the bar)."""
+    from vpp.app.design import Design
+
+    d = Design(ROOT / "configs" / "yd41.yaml", [8.0], [90.0], compile_rule=None)
+    d.sliders = tuple(s for s in d.sliders if s.path in ("rig.P", "hull.displacement"))
+    bars = {r["param"]: r for r in d.sensitivity({})["rows"]}
+    for s in d.sliders:
+        hi, lo = (d.result({s.path: s.base * f})["curves"][0] for f in (1.01, 0.99))
+        fd_beat = (hi["beat"]["vmg"] - lo["beat"]["vmg"]) / 2
+        fd_wl = (hi["wl_s_per_nm"] - lo["wl_s_per_nm"]) / 2
+        assert bars[s.path]["d_beat_vmg_kn_per"] == pytest.approx(fd_beat, rel=0.05), s.path
+        assert bars[s.path]["d_wl_s_per_nm_per"] == pytest.approx(fd_wl, rel=0.05), s.path
+    # a taller rig beats faster at 8 kn, a heavier boat slower
+    assert bars["rig.P"]["d_beat_vmg_kn_per"] > 0 > bars["hull.displacement"]["d_beat_vmg_kn_per"]
