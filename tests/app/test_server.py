@@ -79,3 +79,9 @@ def test_opening_a_bad_boat_file_keeps_the_open_one(client):
     r = client.post("/api/open", json={"name": "../../etc/mine.yaml", "text": text})
     assert r.status_code == 400 and r.json()["error"].startswith("mine.yaml: rig.P")
     assert client.get("/api/state").json()["design"] == 1
+
+
+@pytest.mark.parametrize("name", ["..", "", "/", "a b/../c?.yaml"])
+def test_an_uploaded_files_name_never_leaves_its_folder(client, name):
+    r = client.post("/api/open", json={"name": name, "text": "hull: [1"})
+    assert r.status_code == 400 and "YAML syntax error" in r.json()["error"]

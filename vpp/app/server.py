@@ -17,6 +17,7 @@ shows the line. An unexpected failure answers 500 with its one line; the server 
 from __future__ import annotations
 
 import json
+import re
 import tempfile
 import threading
 from pathlib import Path
@@ -111,7 +112,7 @@ def _open_text(name, text, tws, twa, rule) -> Design:
     """A :class:`Design` of the boat-file ``text`` uploaded as ``name`` (its base name names it in errors)."""
     if not isinstance(text, str):
         raise InputError("text: the boat file's content must be text")
-    base = Path(str(name or "boat.yaml")).name or "boat.yaml"
+    base = re.sub(r"[^A-Za-z0-9._-]+", "_", Path(str(name or "")).name).strip(".") or "boat.yaml"
     with tempfile.TemporaryDirectory(prefix="vpp-app-") as tmp:
         path = Path(tmp) / base
         path.write_text(text, encoding="utf-8")
