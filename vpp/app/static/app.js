@@ -232,7 +232,7 @@ function drawTornado() {
   const rows = app.tornado.rows.filter((r) => r.tws === tws && r[metric] !== null)
     .sort((a, b) => Math.abs(b[metric]) - Math.abs(a[metric]));
   const vmax = Math.max(1e-12, ...rows.map((r) => Math.abs(r[metric])));
-  const mid = 330, half = 170, h = Math.min(24, 290 / Math.max(1, rows.length));
+  const mid = 320, half = 140, h = Math.min(24, 290 / Math.max(1, rows.length));
   el("line", {x1: mid, x2: mid, y1: 10, y2: 10 + h * rows.length, stroke: "#999"}, svg);
   rows.forEach((r, i) => {
     const v = r[metric], w = Math.abs(v) / vmax * half, y = 12 + i * h;
