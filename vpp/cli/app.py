@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from vpp.cli.options import compile_option, compile_rule
+from vpp.cli.options import compile_rule
 from vpp.cli.support import reporting_errors
 from vpp.errors import InputError
 
@@ -42,7 +42,10 @@ def _check_port_free(host: str, port: int) -> None:
 @click.option("--twa", "twa_text", help="True wind angles [deg]. Default: the boat file's grid.")
 @click.option("--open-browser/--no-open-browser", default=True, show_default=True,
               help="Open the page in the default web browser.")
-@compile_option
+@click.option("--compile/--no-compile", "compile_nlp", default=True, show_default=True,
+              help="--compile: solve on the compiled C library of the boat's structure, building it where none is "
+                   "cached (10-20 s of gcc per sail-set structure, once). --no-compile: CasADi's virtual machine, "
+                   "several times slower per design.")
 @reporting_errors
 def app(boat_file, host, port, tws_text, twa_text, open_browser, compile_nlp):
     """Open BOAT_FILE in a local design app: move its main particulars with sliders and see the polar,
@@ -54,7 +57,7 @@ def app(boat_file, host, port, tws_text, twa_text, open_browser, compile_nlp):
 
     tws = parse_grid(tws_text, "--tws", 1, 60, "kn") if tws_text else None
     twa = parse_grid(twa_text, "--twa", 25, 180, "deg") if twa_text else None
-    design = Design(boat_file, tws, twa, compile_rule(compile_nlp) or "always")  # a bad file fails first
+    design = Design(boat_file, tws, twa, compile_rule(compile_nlp))  # a bad file fails first
     create_app, uvicorn = _web_parts()
     _check_port_free(host, port)
     url = f"http://{host}:{port}/"
