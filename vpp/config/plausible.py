@@ -95,14 +95,64 @@ RULES: tuple[Callable[[b.Boat], Iterable[Bound]], ...] = (
     hull_bounds, appendage_bounds, rig_bounds, sail_bounds, stability_bounds, inertia_bounds)
 
 
+#: smallest residuary resistance Rr/(rho g Vc) [-] the regression in use may give at a hull's form at any
+#: Froude number of :data:`FORM_FN` (the regressions are clipped at 0 and floored by a softplus of
+#: width 1e-6, so a form they turn negative reads ~7e-7). Real forms sit well above: the smallest of
+#: the 499 ORC 2025 development boats (every sixth) and the four ``configs/`` boats, over the four
+#: residuary models, is 8.2e-4 at Fn 0.25 and 0.012 from Fn 0.40.
+FORM_RR_MIN = 1e-4
+#: Froude numbers [-] the hull form's regression is evaluated at: from 0.25 (below, Rr -> 0 for every
+#: form) in steps of 0.05 to the top of the model's rows
+FORM_FN_FROM, FORM_FN_STEP = 0.25, 0.05
+
+
+def form_regression_bound(boat: b.Boat) -> tuple[float, float] | None:
+    """(Fn, Rr/(rho g Vc)) at the first Froude number where the boat's residuary model
+    (``boat.model.residuary``, :data:`vpp.hydro.residuary.RESIDUARY_MODELS`) gives less than
+    :data:`FORM_RR_MIN` at its hull form; None where it gives more everywhere. LCB, LCF and Cp each
+    inside the schema's range can still make a form the DSYHS never spanned (LCF 20 % forward of an
+    LCB 20 % aft), where the regression turns negative: the boat would sail at no resistance. The
+    series' own ranges (LCB 0 to -8.2 %, LCF -1.8 to -9.5 %, Cp 0.52-0.60) are those of Keuning &
+    Sonnenberg (1999), Approximation of the calm water resistance on a sailing yacht based on the
+    DSYHS, 14th CSYS; outside them the loader only warns, since real boats sail there."""
+    from vpp.hydro.residuary import RESIDUARY_FN_RANGE, RESIDUARY_MODELS
+
+    h, rho, g = boat.hull, boat.conditions.rho_water, boat.conditions.g
+    model = boat.model.residuary
+    top = RESIDUARY_FN_RANGE[model][1]
+    for k in range(int(round((top - FORM_FN_FROM) / FORM_FN_STEP)) + 1):
+        fn = FORM_FN_FROM + k * FORM_FN_STEP
+        rr = float(RESIDUARY_MODELS[model](h, fn, rho, g)) / (rho * g * h.volume)
+        if rr < FORM_RR_MIN:
+            return fn, rr
+    return None
+
+
+def check_hull_form(boat: b.Boat, source: str) -> None:
+    """Raise :class:`InputError` where the residuary regression turns negative at the hull's form
+    (:func:`form_regression_bound`), naming the form's fields and their values."""
+    found = form_regression_bound(boat)
+    if found is None:
+        return
+    h = boat.hull
+    parts = [("hull.lcb", h.lcb_pct, "%"), ("hull.lcf", 100.0 * (0.5 - h.lcf_fpp / h.lwl), "%"), ("hull.cp", h.cp, "")]
+    given = ", ".join(f"{n} = {v:.3g}{u}" + (" (estimated)" if n in boat.estimated else "") for n, v, u in parts)
+    raise InputError(f"hull form {given}: the {boat.model.residuary} residuary regression gives no resistance "
+                     f"at Fn {found[0]:.2f} (Rr/(rho g Vc) = {found[1]:.2g}, must be at least {FORM_RR_MIN:g}); "
+                     "the DSYHS hulls span LCB 0 to -8.2 %, LCF -1.8 to -9.5 % and Cp 0.52-0.60",
+                     field="hull.lcf", source=source)
+
+
 def check_plausible(boat: b.Boat, source: str) -> None:
-    """Raise :class:`InputError` for the first value outside its relational bound."""
+    """Raise :class:`InputError` for the first value outside its relational bound, then for a hull
+    form the residuary regression turns negative (:func:`check_hull_form`)."""
     for rule in RULES:
         for name, value, lo, hi, why in rule(boat):
             if not lo - 1e-9 <= value <= hi + 1e-9:
                 tag = " (estimated)" if name in boat.estimated else ""
                 raise InputError(f"{name} = {value:.4g}{tag}: must be between {lo:.4g} and {hi:.4g} ({why})",
                                  field=name, source=source)
+    check_hull_form(boat, source)
 
 
 def check_sail_set(name: str, kinds: list[str], where: str, source: str) -> None:

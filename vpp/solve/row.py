@@ -1,8 +1,10 @@
 """One sail set at one TWS: the grid TWAs swept both ways with warm starts, then the optimum beat and run.
 
 Every point starts from a converged neighbour where one exists: the same TWA at the previous TWS of the
-same sail set first (:class:`Seed`, continuation along TWS), then the previous TWA of the same row, and
-only then the independent cold starts of :func:`starts`.
+same sail set first where the sweep hands one over (:class:`Seed`, continuation along TWS; off by
+default, :data:`vpp.solve.sweep.CONTINUE_ALONG_TWS`, so that a row's answers do not depend on the
+other TWS asked for), then the previous TWA of the same row, and only then the independent cold starts
+of :func:`starts`.
 A failed point is never a warm start.
 
 Each of those attempts runs with an iteration cap (:data:`ITERATION_CAP`): a solve that has not
@@ -34,6 +36,7 @@ from vpp.solve.equilibrium import (
     solve_point,
 )
 from vpp.solve.result import COLUMNS
+from vpp.solve.validity import NON_PHYSICAL, non_physical
 from vpp.solve.variables import INDEX, bounds, initial_guess
 from vpp.util.units import DEG, KNOT
 
@@ -199,11 +202,10 @@ def optimum(eq: Equilibrium, tws: float, point: str, rng, w, near, good: dict[fl
     from them), the TWA freed from the best point, and the better of the two kept.
     """
     boat, coupled, ss = eq.boat, eq.model.coupled, eq.sail_set
-    lo, hi = rng
-    if not (applicable(ss, lo) or applicable(ss, hi)):
+    found = optimum_bounds(eq, rng)
+    if found is None:
         return None
-    lo = max(lo, SPINNAKER_MIN_TWA) if ss.has_spinnaker else lo
-    lbx, ubx = bounds(boat, lo, hi, coupled=coupled)
+    lo, hi, lbx, ubx = found
     t0 = time.perf_counter()
     in_range = sorted(a for a in good if lo <= a <= hi)
     if point == "beat":
@@ -242,6 +244,16 @@ def optimum(eq: Equilibrium, tws: float, point: str, rng, w, near, good: dict[fl
     return Point(best, n, time.perf_counter() - t0)
 
 
+def optimum_bounds(eq: Equilibrium, rng) -> tuple[float, float, np.ndarray, np.ndarray] | None:
+    """The TWA range [rad] the sail set of ``eq`` searches for an optimum angle in ``rng`` (spinnakers
+    from :data:`SPINNAKER_MIN_TWA`) and the solve's bounds; None where the set is not flown in ``rng``."""
+    lo, hi = rng
+    if not (applicable(eq.sail_set, lo) or applicable(eq.sail_set, hi)):
+        return None
+    lo = max(lo, SPINNAKER_MIN_TWA) if eq.sail_set.has_spinnaker else lo
+    return (lo, hi, *bounds(eq.boat, lo, hi, coupled=eq.model.coupled))
+
+
 #: two free-angle solves agree on an optimum within this TWA [rad] and objective [m/s]
 AGREE_TWA, AGREE_VMG = 0.5 * DEG, 1e-5
 
@@ -265,25 +277,32 @@ def _two_starts(eq, tws, w, grid_pts: list[Solution], seed: Solution, lbx, ubx, 
 
 
 def record(eq: Equilibrium, pt: Point, tws: float, point: str, twa_req: float, sea) -> dict:
-    """One row of ``all_sets``; the kept :class:`Solution` (None when it failed) under ``"_solution"``."""
+    """One row of ``all_sets``; the kept :class:`Solution` (None when it failed) under ``"_solution"``.
+
+    A converged solve that is not a physical answer (:func:`vpp.solve.validity.non_physical`) is a
+    failed row, its status ``non_physical: <reason>``, and keeps no solution."""
     s = pt.solution
-    rec = {"tws_kn": tws / KNOT, "twa_deg": (s.x[INDEX["twa"]] if s.success else twa_req) / DEG, "point": point,
+    converged = s is not None and s.success
+    out = evaluate_outputs(eq, s.x, tws, sea) if converged else None
+    why = non_physical(eq.boat, s.x[INDEX["speed"]], bounds(eq.boat, twa_req, twa_req)[1][INDEX["speed"]],
+                       out) if converged else None
+    ok = converged and why is None
+    rec = {"tws_kn": tws / KNOT, "twa_deg": (s.x[INDEX["twa"]] if ok else twa_req) / DEG, "point": point,
            "sail_set": eq.sail_set.name}
-    if s.success:
-        rec |= _converged_columns(eq, s.x, tws, sea)
+    if ok:
+        rec |= _converged_columns(eq, s.x, out, sea)
     else:
         rec |= {c: math.nan for c in COLUMNS[4:-1]}
-        rec["status"] = s.status if s is not None else "not solved"
+        rec["status"] = (f"{NON_PHYSICAL}: {why}" if converged else s.status if s is not None else "not solved")
     rec["iterations"] = s.iterations if s is not None else -1
     rec["tries"] = pt.tries
     rec["angle_from_scan"] = bool(s is not None and s.origin == "scan")
     rec["solve_ms"] = pt.seconds * 1e3
-    rec["_solution"] = s if s is not None and s.success else None
+    rec["_solution"] = s if ok else None
     return rec
 
 
-def _converged_columns(eq: Equilibrium, x: np.ndarray, tws: float, sea) -> dict:
-    out = evaluate_outputs(eq, x, tws, sea)
+def _converged_columns(eq: Equilibrium, x: np.ndarray, out: dict, sea) -> dict:
     v, twa = x[INDEX["speed"]], x[INDEX["twa"]]
     rec = {"boat_speed_kn": v / KNOT, "vmg_kn": abs(v * math.cos(twa)) / KNOT,
            "heel_deg": x[INDEX["heel"]] / DEG, "leeway_deg": x[INDEX["leeway"]] / DEG,
