@@ -10,7 +10,7 @@ import pytest
 
 import vpp
 from vpp.solve import row as row_module
-from vpp.solve import set_choice
+from vpp.solve import set_choice, set_failures
 from vpp.solve.equilibrium import Solution
 from vpp.solve.variables import INDEX
 from vpp.util.units import DEG, KNOT
@@ -66,7 +66,9 @@ def test_a_set_that_lost_widely_is_not_solved_at_the_next_tws(both):
 
 
 def test_a_skipped_set_is_solved_where_no_other_converged(yd41_boat, monkeypatch):
-    """With the spinnakers failing at 8 kn, TWA 150, the jib set skipped there is solved after all."""
+    """With the spinnakers failing at 8 kn, TWA 150 (from every start, the retries too), the jib set
+    skipped there is solved after all; the point is failed, since the spinnakers that fail there
+    might have won (the A2 is 25-30 % faster than the jib at 6 kn), not the jib's answer marked ok."""
     real = row_module.solve_point
 
     def spinnakers_fail(eq, tws, weights, lbx, ubx, x0, warm=None, sea=(0.0, 1.0), **kw):
@@ -77,10 +79,12 @@ def test_a_skipped_set_is_solved_where_no_other_converged(yd41_boat, monkeypatch
         return real(eq, tws, weights, lbx, ubx, x0, warm, sea, **kw)
 
     monkeypatch.setattr(row_module, "solve_point", spinnakers_fail)
+    monkeypatch.setattr(set_failures, "solve_point", spinnakers_fail)
     p = vpp.solve_polar(yd41_boat, jobs=1, beat=False, run=False, **GRID)
+    a = p.all_sets.set_index(["tws_kn", "twa_deg", "sail_set"])
+    assert a.loc[(8, 150, "upwind"), "status"] == "ok"
     t = p.table.set_index(["tws_kn", "twa_deg"])
-    assert t.loc[(8, 150), "status"] == "ok" and t.loc[(8, 150), "sail_set"] == "upwind"
-    assert p.n_failed == 0
+    assert t.loc[(8, 150), "status"].startswith("failed: A2=Restoration_Failed") and p.n_failed == 1
 
 
 def test_buffered_outputs_are_the_functions_own(yd41_boat):

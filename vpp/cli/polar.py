@@ -33,11 +33,14 @@ from vpp.errors import InputError
                    "a set is left out where it lost by a wide margin at the TWS before.")
 @click.option("--jobs", default=None, type=click.IntRange(1, 64),
               help="Worker processes (default: all cores).")
+@click.option("--cross-check", "cross_check", default=0, type=click.IntRange(0, 100_000), show_default=True,
+              help="Re-solve a seeded sample of this many converged points with IPOPT alone (SX graph, cold "
+                   "starts) and report the largest difference (stderr and the JSON metadata).")
 @compile_option
 @solve_options
 @reporting_errors
-def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, every_set, jobs, compile_nlp, quiet, force,
-          waves_cli, model_pairs):
+def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, every_set, jobs, cross_check, compile_nlp,
+          quiet, force, waves_cli, model_pairs):
     """Solve the polar of BOAT_FILE and write it to the output folder."""
     from vpp.config import load_boat
     from vpp.io.plot import prepare as prepare_plot
@@ -66,7 +69,7 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, every_set,
     with plotter("png" in fmts) as plot:  # it imports matplotlib on the other core while this process solves
         with compile_policy(compile_rule(compile_nlp)):
             result = solve_polar(boat, tws, twa, sail_sets=list(sail_sets) or None, jobs=jobs, model=model,
-                                 every_set=every_set, waves=waves_from_cli(waves_cli),
+                                 every_set=every_set, waves=waves_from_cli(waves_cli), cross_check=cross_check,
                                  progress=polar_progress(quiet, len(twa or boat.conditions.twa)),
                                  while_solving=prepare_plot if "png" in fmts and plot is None else None)
         paths = _write(result, out_dir, fmts, {"png": plot.write} if plot else None)
@@ -79,7 +82,21 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, every_set,
             click.echo(f"wrote {p}")
     for w in result.meta.get("warnings", []):
         click.echo(f"warning: {w}", err=True)
+    if "cross_check" in result.meta:
+        click.echo(cross_check_line(result.meta["cross_check"]), err=True)
     exit_for_failed_points(result.n_failed, boat.name)
+
+
+def cross_check_line(c: dict) -> str:
+    """One stderr line for ``meta["cross_check"]`` (:func:`vpp.solve.cross_check.cross_check`)."""
+    head = f"cross-check: {c['points']} point(s) re-solved with IPOPT alone (seed {c['seed']})"
+    w = c["worst"]
+    if w is None:
+        return f"{head}; none reproduced ({c['ipopt_failed']} failed)"
+    where = (f"TWS {w['tws_kn']:g} kn, {w['point']}" + (f" TWA {w['twa_deg']:g}" if w["point"] == "grid" else "")
+             + f" ({w['sail_set']}: {w['reported_kn']:.3f} kn reported, IPOPT {w['ipopt_kn']:.3f} kn)")
+    return (f"{head}: largest difference {c['max_difference_kn']:+.4f} kn ({c['max_difference_pct']:+.3f} %) at "
+            f"{where}; IPOPT better by > 0.1 % at {c['beaten']}, not reproduced at {c['ipopt_failed']}")
 
 
 def _write(result, out_dir, fmts, writers):

@@ -17,7 +17,7 @@ import numpy as np
 from vpp import __version__
 from vpp.boat import Boat
 from vpp.model_options import ModelOptions, model_source_hash, resolve_model
-from vpp.solve import set_choice
+from vpp.solve import set_choice, set_failures
 from vpp.solve.chatter import base_status
 from vpp.solve.equilibrium import Equilibrium, build_equilibrium, solve_point
 from vpp.solve.result import COLUMNS, Polar
@@ -33,6 +33,7 @@ from vpp.solve.row import (
     optimum,
     record,
 )
+from vpp.solve.set_failures import NO_WAY_STATUSES
 from vpp.util.units import DEG, KNOT
 
 if TYPE_CHECKING:  # pandas is imported while the workers solve (``_solve_rows``), not before they start
@@ -71,6 +72,12 @@ def _built_equilibrium(boat: Boat, set_name: str, waves_key, model, policy: str,
                              model=boat.model if model is None else model)
 
 
+#: whether each TWS row is seeded by the converged points of the TWS before it (continuation). Off, a
+#: row's answers depend only on its TWS and TWA grid, never on which other TWS were asked for: seeded,
+#: a different TWS list (4-24 against 6-20 kn) led 43 points of 232 ORC boats to other local optima,
+#: up to 1.18 kn apart (``benchmarks/grid_independence.py``)
+CONTINUE_ALONG_TWS = False
+
 #: TWS rows of one sail set solved in one chain (each continued from the previous TWS), so the chains
 #: of every set share out to workers; fixed, so that results do not depend on ``jobs``
 TWS_CHUNKS = 2
@@ -94,7 +101,8 @@ def solve_row(boat: Boat, set_name: str, tws: float, twas: Sequence[float], beat
     grid = [a for a in twas if applicable(eq.sail_set, a) and a not in skip]
     pts = grid_sweep(eq, tws, grid, sea, seed)
     out = [record(eq, pt, tws, "grid", twa, sea) for twa, pt in pts.items()]
-    good = {a: pt.solution for a, pt in pts.items() if pt.solution.success}
+    # only physical answers (a record keeps its solution) seed, score and start the optima
+    good = {a: r["_solution"] for a, r in zip(pts, out) if r["_solution"] is not None}
     scores = {a: objective(s, (1.0, 0.0)) for a, s in good.items()}
     wanted, optima = {"beat": beat and "beat" not in skip, "run": run and "run" not in skip}, {}
     for point, rng, w, near in OPTIMA:
@@ -102,7 +110,7 @@ def solve_row(boat: Boat, set_name: str, tws: float, twas: Sequence[float], beat
         pt = optimum(eq, tws, point, rng, w, near, good, sea, prev) if wanted[point] else None
         if pt is not None:
             out.append(record(eq, pt, tws, point, near, sea))
-            if pt.solution.success:
+            if out[-1]["_solution"] is not None:
                 optima[point] = pt.solution
                 scores[point] = objective(pt.solution, w)
     kept = seed or Seed()
@@ -115,14 +123,17 @@ def solve_chain(boat: Boat, names: Sequence[str], tws_list: Sequence[float], twa
                 run: bool, waves_key, seas: Mapping[float, tuple[float, float]], model: ModelOptions | None,
                 every_set: bool = False) -> list[dict]:
     """The sail sets ``names`` at each TWS [m/s] of ``tws_list`` in turn (:func:`solve_sets_row`), each
-    set seeded by its own solutions at the TWS before; the records row by row (:func:`_solve_rows`
-    puts them in set order)."""
+    set seeded by its own solutions at the TWS before where :data:`CONTINUE_ALONG_TWS` (else each row
+    on its own, linked to the one before only by the sets it leaves out, :mod:`vpp.solve.set_choice`);
+    the records row by row (:func:`_solve_rows` puts them in set order)."""
     records: list[dict] = []
     seeds: dict[str, Seed | None] = dict.fromkeys(names)
     lost, prev_tws = {}, None
     for t in tws_list:
         skip = set() if every_set or prev_tws is None else set_choice.skipped(lost, t - prev_tws)
         recs, seeds, lost = solve_sets_row(boat, names, t, twas, beat, run, waves_key, seas[t], model, seeds, skip)
+        if not CONTINUE_ALONG_TWS:
+            seeds = dict.fromkeys(names)
         records += [r for n in names for r in recs[n]]
         prev_tws = t
     return records
@@ -148,6 +159,17 @@ def solve_sets_row(boat, names, tws, twas, beat, run, waves_key, sea, model, see
             first = new_seeds[n]
             new_seeds[n] = Seed({a: v for a, v in first.grid.items() if a not in orphans} | more_seed.grid,
                                 {p: v for p, v in first.optima.items() if p not in orphans} | more_seed.optima)
+    replaced = set_failures.retry_failed_sets(recs, tws, sea, lambda n: _equilibrium(boat, n, waves_key, model))
+    grid_key = {round(a / DEG, 6): a for a in twas}
+    for n, pairs in replaced.items():  # a retried set that converged scores and seeds as if first time
+        for _, r in pairs:
+            sol = r["_solution"]
+            if r["point"] == "grid":
+                a = grid_key[round(r["twa_deg"], 6)]
+                new_seeds[n].grid[a], scores[n][a] = sol, objective(sol, (1.0, 0.0))
+            else:
+                w = next(o[2] for o in OPTIMA if o[0] == r["point"])
+                new_seeds[n].optima[r["point"]], scores[n][r["point"]] = sol, objective(sol, w)
     return recs, new_seeds, set_choice.deficits(scores)
 
 
@@ -172,15 +194,19 @@ def _best(all_sets: pd.DataFrame) -> pd.DataFrame:
     solved = pd.MultiIndex.from_frame(won[keys])
     lost = keyed[~pd.MultiIndex.from_frame(keyed[keys]).isin(solved)]
     rows = [_failed(grp) for _, grp in lost.groupby(keys, sort=False)]
+    # a set that failed where it might have won: the point is failed, not the next set's answer
+    doubt = keyed[(keyed["status"] != "ok") & keyed["status"].map(set_failures.can_have_won)]
+    suspects = keyed[pd.MultiIndex.from_frame(keyed[keys]).isin(pd.MultiIndex.from_frame(doubt[keys]))]
+    hidden = {k: why for k, grp in suspects.groupby(keys, sort=False) if (why := set_failures.hidden_failures(grp))}
+    if hidden:
+        at = won[keys].apply(tuple, axis=1).map(hidden)
+        rows += [_as_failed(won.loc[i], why) for i, why in at.dropna().items()]
+        won = won[at.isna()]
     best = pd.concat([won, pd.DataFrame(rows)]) if rows else won
     order = {"beat": 0, "grid": 1, "run": 2}
     best = best.assign(_o=best["point"].map(order))
     best = best.sort_values(["tws_kn", "_o", "twa_deg"], kind="stable")
     return best.drop(columns=["_o", "_twa", "_score"])
-
-
-#: IPOPT's word that no point satisfies the balances within the bounds (speed above its floor among them)
-NO_WAY_STATUSES = frozenset({"Infeasible_Problem_Detected"})
 
 
 def _failed(grp: pd.DataFrame) -> pd.Series:
@@ -196,11 +222,19 @@ def _failed(grp: pd.DataFrame) -> pd.Series:
     return row
 
 
+def _as_failed(row: pd.Series, status: str) -> pd.Series:
+    """``row`` (a converged set's) as the failed row of its point: NaN numbers, ``status``, no set."""
+    row = row.copy()
+    row[[c for c in COLUMNS[4:-1] if c in row.index]] = math.nan
+    row["status"], row["sail_set"] = status, ""
+    return row
+
+
 def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[float] | None = None, *,
                 sail_sets: Sequence[str] | None = None, beat: bool = True, run: bool = True, jobs: int = 1,
                 waves="boat", progress: Callable[[int, int], None] | None = None, coupled: bool | None = None,
                 model: ModelOptions | Mapping | None = None, while_solving: Callable[[], object] | None = None,
-                every_set: bool = False) -> Polar:
+                every_set: bool = False, cross_check: int = 0) -> Polar:
     """Solve the polar of ``boat``.
 
     Parameters
@@ -218,6 +252,9 @@ def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[fl
         water, or "boat" (default) for the boat file's ``waves`` block (calm if it has none). Each
         point feels the mean added resistance at its own speed and heading.
     progress : called as ``progress(done_rows, total_rows)``.
+    cross_check : re-solve a seeded sample of this many converged points with IPOPT on CasADi's SX graph
+        from independent starts (:mod:`vpp.solve.cross_check`); ``meta["cross_check"]`` reports the
+        largest difference from the polar's answers. 0 (default): none.
     while_solving : called once in this process while worker processes solve (before solving when there
         is one process), e.g. to import what writing the results needs: the parent is otherwise idle then.
     coupled : trim and sinkage act on the resistance and the crew's fore-aft position is optimised
@@ -276,6 +313,11 @@ def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[fl
         "solver": _solver_stats(all_sets, table, wall, jobs) | {"nlp": {
             n: os.path.basename(_equilibrium(boat, n, waves_key, model).library or "sx") for n in names}},
     }
+    if cross_check > 0:
+        from vpp.solve.cross_check import cross_check as check
+        from vpp.solve.cross_check import sx_equilibrium
+
+        meta["cross_check"] = check(boat, table, solutions, cross_check, sx_equilibrium(boat, waves_key, model), seas)
     return Polar(boat.name, table, all_sets, meta, solutions)
 
 
