@@ -186,7 +186,37 @@ def grid_sweep(eq: Equilibrium, tws: float, grid: Sequence[float], sea, seed: Se
         s = solve_point(capped(eq), tws, (1.0, 0.0), lbx, ubx, right.x, right, sea)  # a probe: capped, no retries
         better = s.success and (not c.success or objective(s, (1, 0)) > objective(c, (1, 0)) + 1e-7)
         pts[grid[i]] = Point(s if better else c, cur.tries + 1, cur.seconds + time.perf_counter() - t0)
+    if CREW_END_PROBE:
+        for twa in grid:
+            pts[twa] = _other_crew_end(eq, tws, twa, pts[twa], sea)
     return pts
+
+
+#: probe each converged grid point from the crew's other fore-aft end (:func:`_other_crew_end`)
+CREW_END_PROBE = True
+
+
+def _other_crew_end(eq: Equilibrium, tws: float, twa: float, pt: Point, sea) -> Point:
+    """``pt`` re-solved once (capped) from its own solution with the crew moved to the other end of its
+    fore-aft range, where it converged with the crew at one end; the faster kept. The optimum crew
+    position usually sits at an end, and which end can flip between neighbouring points: a start
+    carried along the grid keeps the crew where the neighbour had it, so the answer would depend on
+    the neighbours asked for (the sportboat at 8 kn, TWA 120: 6.62 kn aft, 6.66 kn forward)."""
+    s, i = pt.solution, INDEX["crew_x"]
+    lbx, ubx = bounds(eq.boat, twa, twa, coupled=eq.model.coupled)
+    if not s.success or ubx[i] <= lbx[i]:
+        return pt
+    span = ubx[i] - lbx[i]
+    at_lo, at_hi = s.x[i] - lbx[i] < 1e-3 * span, ubx[i] - s.x[i] < 1e-3 * span
+    if not (at_lo or at_hi):
+        return pt
+    x0 = s.x.copy()
+    x0[i] = ubx[i] if at_lo else lbx[i]
+    t0 = time.perf_counter()
+    p = solve_point(capped(eq), tws, (1.0, 0.0), lbx, ubx, np.clip(x0, lbx + 1e-6, ubx - 1e-6), None, sea,
+                    ipopt_fallback=False)
+    keep = p if p.success and objective(p, (1, 0)) > objective(s, (1, 0)) + 1e-7 else s
+    return Point(keep, pt.tries + 1, pt.seconds + time.perf_counter() - t0)
 
 
 def optimum(eq: Equilibrium, tws: float, point: str, rng, w, near, good: dict[float, Solution], sea,
