@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 import vpp
 from vpp.config import boat_from_dict
 from vpp.errors import InputError
+from vpp.solve import sweep
 from vpp.solve.equilibrium import evaluate_outputs
 from vpp.solve.sweep import _equilibrium
 from vpp.solve.validity import non_physical
@@ -55,15 +56,18 @@ def test_the_example_boats_pass_the_form_check(name):
     vpp.load_boat(CONFIGS / f"{name}.yaml")  # raises InputError if refused
 
 
-def test_the_issue_form_solved_anyway_gives_failed_points_not_21_kn():
-    """Past the loader, the form that sailed at 21 kn on 14 N of resistance: the points at the cap are
+def test_the_issue_form_solved_anyway_gives_failed_points_not_21_kn(monkeypatch):
+    """Past the loader, the form that sailed at 21 kn on 14 N of resistance, solved as in the issue (the
+    24 kn row continued from the 10 kn one, which led it to the cap): the points at the cap are
     failed, each naming the reason, and nothing near the cap (Fn 1: 20.99 kn) is ok."""
+    monkeypatch.setattr(sweep, "CONTINUE_ALONG_TWS", True)
     p = vpp.solve_polar(_unchecked(-20, 20, 0.75), **GRID)
     t = p.table
     cap_kn = math.sqrt(9.80665 * YD41.hull.lwl) / KNOT
     assert (t.loc[t["status"] == "ok", "boat_speed_kn"] < 0.9 * cap_kn).all()
     bad = t[t["status"] != "ok"]
     assert len(bad) >= 1 and bad["status"].str.contains("non_physical").all()
+    _assert_physical(p, _unchecked(-20, 20, 0.75))
 
 
 def _assert_physical(p, boat):
