@@ -90,3 +90,18 @@ def test_a_set_that_fails_its_retry_too_fails_the_point(yd41, monkeypatch):
     p = vpp.solve_polar(yd41, sail_sets=["upwind", "A2"], **KW)
     assert p.n_failed == 2 and p.table["status"].str.contains("A2=Maximum_Iterations_Exceeded").all()
     assert p.table["boat_speed_kn"].isna().all()
+
+
+def test_the_tws_homotopy_reaches_the_points_own_answer(yd41):
+    """The last retry walks the point up from half its TWS: it ends on the answer the sweep finds (the
+    A2 at TWS 12, TWA 150), having solved once per step or more."""
+    from vpp.solve.set_failures import HOMOTOPY_STEPS, tws_homotopy
+    from vpp.solve.sweep import _equilibrium
+    from vpp.solve.variables import bounds
+    from vpp.util.units import DEG, KNOT
+
+    ref = vpp.solve_polar(yd41, sail_sets=["A2"], **KW).table.set_index("twa_deg")["boat_speed_kn"]
+    lbx, ubx = bounds(yd41, 150 * DEG, 150 * DEG)
+    s, n = tws_homotopy(_equilibrium(yd41, "A2"), 12 * KNOT, (1.0, 0.0), lbx, ubx, 150 * DEG, (0.0, 1.0))
+    assert s.success and n >= len(HOMOTOPY_STEPS)
+    assert s.x[0] / KNOT == pytest.approx(ref.loc[150.0], abs=1e-4)

@@ -5,8 +5,10 @@ A polar reports the fastest set per point. Where the set that would have been fa
 fastest of the rest reports a slower set as the answer, ``ok``: a wrong number that looks right. So each
 solver failure is first retried, from every other set's converged solution at the same point (fastest
 first; the equilibrium of one set is a start for another: same unknowns, same boat), then from its
-own cold starts, each with the full iteration budget. A set that still fails, or whose answer was not physical, makes the point failed (:func:`hidden_failures`), naming the
-set and its status: nothing shows that it would have lost.
+own cold starts, each with the full iteration budget, and last by a continuation in TWS from half the
+point's TWS (:func:`tws_homotopy`). A set that still fails, or whose answer was not physical, makes
+the point failed (:func:`hidden_failures`), naming the set and its status: nothing shows that it
+would have lost.
 
 IPOPT's proof of local infeasibility (``no_way`` statuses, :data:`NO_WAY_STATUSES`) is not such a
 failure: no equilibrium making way exists for that set there, so it cannot have won.
@@ -22,7 +24,7 @@ import numpy as np
 
 from vpp.solve.chatter import base_status
 from vpp.solve.equilibrium import Equilibrium, solve_point
-from vpp.solve.row import OPTIMA, Point, optimum_bounds, record, starts
+from vpp.solve.row import OPTIMA, Point, optimum_bounds, record, solve_with_retries, starts
 from vpp.solve.validity import NON_PHYSICAL
 from vpp.solve.variables import INDEX, bounds
 from vpp.util.units import DEG
@@ -76,8 +78,9 @@ def retry_failed_sets(recs: dict[str, list[dict]], tws: float, sea, equilibrium:
 def _from_other_sets(eq: Equilibrium, rec: dict, tws: float, sea, others: Sequence) -> dict | None:
     """The failed record ``rec`` of ``eq``'s set re-solved from the ``x`` of each solution of ``others``
     in turn, then from the set's own cold starts (:func:`vpp.solve.row.starts`), each with the full
-    iteration budget (the row's sweep gave the full budget to one start only); the first physical
-    record (with the solves of the failed one added to its count), else None."""
+    iteration budget (the row's sweep gave the full budget to one start only), then by
+    :func:`tws_homotopy`; the first physical record (with the solves of the failed one added to its
+    count), else None."""
     point, tries, seconds = rec["point"], rec["tries"], rec["solve_ms"] / 1e3
     if point == "grid":
         twa = rec["twa_deg"] * DEG
@@ -94,7 +97,32 @@ def _from_other_sets(eq: Equilibrium, rec: dict, tws: float, sea, others: Sequen
         new = record(eq, Point(s, tries, seconds), tws, point, twa_req, sea)
         if new["_solution"] is not None:
             return new
-    return None
+    t0 = time.perf_counter()
+    s, n = tws_homotopy(eq, tws, weights, lbx, ubx, twa_req, sea)
+    new = record(eq, Point(s, tries + n, seconds + time.perf_counter() - t0), tws, point, twa_req, sea)
+    return new if new["_solution"] is not None else None
+
+
+#: the TWS walked up by :func:`tws_homotopy`, as shares of the point's own TWS
+HOMOTOPY_STEPS = (0.5, 0.625, 0.75, 0.875, 1.0)
+
+
+def tws_homotopy(eq: Equilibrium, tws: float, weights, lbx, ubx, twa0: float, sea) -> tuple:
+    """The point solved at half its TWS [m/s] from the cold starts, then warm-started up the TWS of
+    :data:`HOMOTOPY_STEPS` to its own: a continuation in TWS that depends on nothing but the point
+    (the sweep's rows do not continue from one another, so that their answers do not depend on the TWS
+    asked for). Returns the last solution (the first failure, if one fails) and the solves taken."""
+    warm, n = None, 0
+    for share in HOMOTOPY_STEPS:
+        if warm is None:
+            s, k = solve_with_retries(eq, eq.boat, share * tws, twa0, weights, lbx, ubx, (), sea)
+        else:
+            s, k = solve_point(eq, share * tws, weights, lbx, ubx, warm.x, warm, sea), 1
+        n += k
+        if not s.success:
+            return s, n
+        warm = s
+    return warm, n
 
 
 def hidden_failures(group) -> str | None:
