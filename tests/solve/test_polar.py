@@ -161,6 +161,7 @@ def test_retry_recovers_from_a_failed_warm_start(yd41_boat, monkeypatch):
         return real(eq, tws, weights, lbx, ubx, x0, warm, sea, **kw)
 
     monkeypatch.setattr(row_module, "solve_point", flaky)
+    monkeypatch.setattr(row_module, "CREW_END_PROBE", False)  # its probe solve would count as a try
     p = vpp.solve_polar(yd41_boat, tws=[10], twa=[80, 90], sail_sets=["upwind"], beat=False, run=False)
     assert p.n_failed == 0 and p.all_sets["tries"].max() == 2
 
