@@ -61,10 +61,12 @@ MARGIN = 0.10
 #: and hull_influence=kv2009, measured within 0.25 % of the default by class (docs/MODELS.md); the last
 #: three are left out to keep the study inside its CPU budget on a shared machine.
 FACTORS = {
+    "sail_awa": ["track"],
+    "rudder_hull": ["keel", "none"],
     "kheff": ["older"],
     "windage": ["orc_default_crew", "orc2013"],
     "residuary": ["ks1998", "kk2008"],
-    "induced": ["dsyhs_te"],
+    "induced": ["dsyhs_te", "lifting_surface_heel"],
     "heel": ["le"],
     "keel_residuary": ["bare"],
     "sail_edition": ["2013", "2026"],
@@ -74,7 +76,8 @@ FACTORS = {
 #: windage held at the editions ORC's own VPP computes the certificates with (ORC 2023): against that
 #: reference an older edition can only win by offsetting an error elsewhere, not by being right.
 SELECTIONS = {"all factors": tuple(FACTORS),
-              "hydro factors": ("residuary", "induced", "heel", "keel_residuary")}
+              "hydro factors": ("residuary", "induced", "heel", "keel_residuary", "rudder_hull"),
+              "force-definition factors": ("sail_awa", "induced", "rudder_hull")}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -121,10 +124,10 @@ def cache_file(out: Path, name: str, idx: int) -> Path:
 
 
 def _solve(args):
-    name, idx, record, mhash, out = args
+    name, idx, record, mhash, out, tws = args
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        r = oa.solve_certificate(idx, record, mhash, cache=False, tws_kn=TWS, model=changes_of(name))
+        r = oa.solve_certificate(idx, record, mhash, cache=False, tws_kn=tws, model=changes_of(name))
     r["candidate"] = name
     oa._write_json(cache_file(out, name, idx), r)
     return name, idx, r["seconds"]
@@ -159,11 +162,11 @@ def cached(out: Path, name: str, idx: int, mhash: str) -> dict | None:
     return r if r.get("model_hash") == mhash else None
 
 
-def solve_all(names, indices, records, out: Path, shared: Path, jobs: int, yd41=()) -> None:
+def solve_all(names, indices, records, out: Path, shared: Path, jobs: int, yd41=(), tws=TWS) -> None:
     """Solve every (candidate, boat) not cached with the current model hash, then the YD-41 for the
     candidates in ``yd41``."""
     mhash = oa.model_hash()
-    tasks = [(_solve, (n, i, records[i], mhash, out)) for n in names for i in indices
+    tasks = [(_solve, (n, i, records[i], mhash, out, tuple(tws))) for n in names for i in indices
              if cached(out, n, i, mhash) is None]
     tasks += [(_yd41, (n, shared, out)) for n in yd41 if not (out / "yd41" / f"{n}.csv").exists()]
     print(f"{len(names)} candidates x {len(indices)} boats: {len(tasks)} tasks to run, model hash {mhash}",
@@ -203,6 +206,14 @@ def grid_errors(pts: pd.DataFrame) -> pd.DataFrame:
     g = pts[pts["point"] == "grid"]
     return g.pivot_table(index=["index", "tws_kn", "twa_deg"], columns="candidate", values="err_pct",
                          aggfunc="first", dropna=False)
+
+
+def angle_errors(pts: pd.DataFrame, point: str) -> pd.DataFrame:
+    """Our optimum beat or run angle minus the certificate's [deg]: rows (index, tws_kn), one column per
+    candidate."""
+    b = pts[pts["point"] == point].assign(angle_err=lambda d: d["our_twa_deg"] - d["twa_deg"])
+    return b.pivot_table(index=["index", "tws_kn"], columns="candidate", values="angle_err", aggfunc="first",
+                         dropna=False)
 
 
 def beat6_errors(pts: pd.DataFrame) -> pd.DataFrame:
@@ -257,15 +268,20 @@ def _fmt(df: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def candidate_table(err, beat6, names) -> pd.DataFrame:
+def candidate_table(err, beat6, names, beat_angle=None, run_angle=None) -> pd.DataFrame:
     rows = []
     for n in names:
         if n in err.columns:
             both = err[list(dict.fromkeys(["default", n]))].dropna()
             f = figures(err[n], beat6[n])
-            rows.append({"candidate": n, **{k: f[k] for k in ("median_abs", "bias", "p90", "beat6_vmg")},
-                         "objective": f["objective"], "objective_common": objective(both[n]),
-                         "default_common": objective(both["default"]), "unsolved": f["unsolved"]})
+            row = {"candidate": n, **{k: f[k] for k in ("median_abs", "bias", "p90", "beat6_vmg")},
+                   "objective": f["objective"], "objective_common": objective(both[n]),
+                   "default_common": objective(both["default"]), "unsolved": f["unsolved"]}
+            for label, ang in (("beat", beat_angle), ("run", run_angle)):
+                if ang is not None and n in ang.columns:
+                    a = ang[n].dropna()
+                    row |= {f"{label}_angle_median_abs": a.abs().median(), f"{label}_angle_bias": a.median()}
+            rows.append(row)
     return pd.DataFrame(rows)
 
 
@@ -356,7 +372,10 @@ def main(argv=None):
     ap.add_argument("--yd41-all", action="store_true", help="the YD-41 for every candidate, not only the "
                     "default and the chosen ones")
     ap.add_argument("--report-only", action="store_true", help="tables from the cache, no solving")
+    ap.add_argument("--tws", default=",".join(f"{t:g}" for t in TWS),
+                    help="comma-separated TWS [kn] (use a separate --out per TWS set: the cache is per boat)")
     a = ap.parse_args(argv)
+    a.tws = tuple(float(t) for t in a.tws.split(","))
     dev = a.shared / "orc" / "orc_2025_dev.json"
     if not dev.exists():
         sys.exit(f"reference data {dev} is absent")
@@ -366,7 +385,7 @@ def main(argv=None):
     only = [f for f in a.only.split(",") if f]
     names = [n for n in single_candidates() if n == "default" or not only or next(iter(changes_of(n))) in only]
     if not a.report_only:
-        solve_all(names, indices, records, a.out, a.shared, a.jobs, names if a.yd41_all else ())
+        solve_all(names, indices, records, a.out, a.shared, a.jobs, names if a.yd41_all else (), a.tws)
     mhash = oa.model_hash()
     pts = load_points(single_candidates(), indices, a.out, mhash)
     if pts.empty:
@@ -375,7 +394,7 @@ def main(argv=None):
     chosen = sorted({key(c) for ch in choices.values() for c in ch.values()} | {"default"})
     if not a.report_only:
         combos = [c for c in chosen if c not in single_candidates()]
-        solve_all(combos, indices, records, a.out, a.shared, a.jobs, () if a.no_yd41 else chosen)
+        solve_all(combos, indices, records, a.out, a.shared, a.jobs, () if a.no_yd41 else chosen, a.tws)
     report(a, records, indices, fold_of, choices, mhash)
 
 
@@ -386,11 +405,12 @@ def report(a, records, indices, fold_of, choices, mhash) -> None:
     err, beat6 = grid_errors(pts), beat6_errors(pts)
     dl_class = {i: CLASS_LABELS[next(k for k, (lo, hi) in enumerate(ov.CLASSES) if lo <= ov.dl_ratio(records[i]) < hi)]
                 for i in indices}
-    cand = candidate_table(err, beat6, names)
+    cand = candidate_table(err, beat6, names, angle_errors(pts, "beat"), angle_errors(pts, "run"))
     text = [f"# Model selection (commit {commit()}, model hash {mhash})", "",
             f"{len(indices)} ORC 2025 certificates ({a.per_class} per D/L class, seed {a.seed}), "
             f"{len(set(boat_type(records[i]) for i in indices))} boat types in {N_FOLDS} folds, TWS "
-            f"{', '.join(f'{t:g}' for t in TWS)} kn; objective median |err| + |bias| [%], margin {MARGIN}.",
+            f"{', '.join(f'{t:g}' for t in a.tws)} kn; objective median |err| + |bias| [%], margin {MARGIN}; "
+            "angles: ours - certificate [deg], median over boats and TWS.",
             "", "## Candidates on all sample boats", "", _fmt(cand.round(3))]
     for sel, choice in choices.items():
         text += ["", f"## Selection over {sel}: choice per held-out fold (made on the other folds)", ""]

@@ -14,9 +14,11 @@ option              registry (its models and sources are documented there)     d
 ``keel_xcb``        :data:`vpp.hydro.appendages.KEEL_XCB`                      ``linear``
 ``hull_influence``  :data:`vpp.hydro.appendages.HULL_INFLUENCE_MODELS`         ``extended_keel``
 ``keel_residuary``  :data:`vpp.hydro.appendages.KEEL_RESIDUARY_MODELS`         ``bounded``
+``rudder_hull``     :data:`vpp.hydro.appendages.RUDDER_HULL_MODELS`            ``local_draft``
 ``sail_edition``    :data:`vpp.aero.coefficients.SAIL_TABLES` editions         ``2023``
 ``kheff``           :data:`vpp.aero.coefficients.KHEFF_EDITIONS`               ``2023``
 ``windage``         :data:`vpp.aero.windage.WINDAGE_MODELS`                    ``orc2023``
+``sail_awa``        :data:`vpp.aero.forces.AWA_REFERENCES`                     ``centreline``
 ``coupled``         heave and pitch act on the resistance (:mod:`vpp.solve`)   ``true``
 ==================  =========================================================  ===================
 
@@ -73,6 +75,12 @@ def _keel_residuary():
     return KEEL_RESIDUARY_MODELS
 
 
+def _rudder_hull():
+    from vpp.hydro.appendages import RUDDER_HULL_MODELS
+
+    return RUDDER_HULL_MODELS
+
+
 def _windage():
     from vpp.aero.windage import WINDAGE_MODELS
 
@@ -91,6 +99,12 @@ def _kheff():
     return KHEFF_EDITIONS
 
 
+def _sail_awa():
+    from vpp.aero.forces import AWA_REFERENCES
+
+    return AWA_REFERENCES
+
+
 def _flag():
     return (True, False)
 
@@ -103,17 +117,21 @@ CHOICES: dict[str, tuple[Callable[[], Iterable], str]] = {
     "keel_xcb": (_keel_xcb, "vpp.hydro.appendages.KEEL_XCB"),
     "hull_influence": (_hull_influence, "vpp.hydro.appendages.HULL_INFLUENCE_MODELS"),
     "keel_residuary": (_keel_residuary, "vpp.hydro.appendages.KEEL_RESIDUARY_MODELS"),
+    "rudder_hull": (_rudder_hull, "vpp.hydro.appendages.RUDDER_HULL_MODELS"),
     "sail_edition": (_sail_edition, "vpp.aero.coefficients.SAIL_TABLES"),
     "kheff": (_kheff, "vpp.aero.coefficients.KHEFF_EDITIONS"),
     "windage": (_windage, "vpp.aero.windage.WINDAGE_MODELS"),
+    "sail_awa": (_sail_awa, "vpp.aero.forces.AWA_REFERENCES"),
     "coupled": (_flag, "vpp.solve.equilibrium (attitude coupling)"),
 }
 
 #: option -> keyword of :func:`vpp.hydro.forces.hydro_forces`
 HYDRO_KEYWORDS = {"residuary": "residuary_model", "induced": "induced_model", "heel": "heel_model",
-                  "keel_xcb": "keel_xcb", "hull_influence": "hull_influence", "keel_residuary": "keel_residuary"}
+                  "keel_xcb": "keel_xcb", "hull_influence": "hull_influence", "keel_residuary": "keel_residuary",
+                  "rudder_hull": "rudder_hull"}
 #: option -> keyword of :func:`vpp.aero.forces.aero_forces`
-AERO_KEYWORDS = {"sail_edition": "edition", "kheff": "kheff_edition", "windage": "windage_model"}
+AERO_KEYWORDS = {"sail_edition": "edition", "kheff": "kheff_edition", "windage": "windage_model",
+                 "sail_awa": "awa_reference"}
 
 _TRUE, _FALSE = ("true", "yes", "on", "1"), ("false", "no", "off", "0")
 
@@ -132,9 +150,11 @@ class ModelOptions:
     keel_xcb: str = "linear"
     hull_influence: str = "extended_keel"
     keel_residuary: str = "bounded"
+    rudder_hull: str = "local_draft"
     sail_edition: str = "2023"
     kheff: str = "2023"
     windage: str = "orc2023"
+    sail_awa: str = "centreline"
     coupled: bool = True
 
     def __post_init__(self):

@@ -144,3 +144,43 @@ def test_breakdown_rows(yd41):
     assert labels["AWA"][2] == "deg" and labels["AWA"][1] == pytest.approx(f.awa / DEG)
     assert labels["heeling moment"] == ("heeling moment", pytest.approx(f.heel_moment), "N·m")
     assert all(isinstance(r[1], float) and isinstance(r[0], str) and isinstance(r[2], str) for r in rows)
+
+
+@pytest.mark.parametrize("reference", ["centreline", "track"])
+def test_sail_tables_read_at_the_wind_triangle_angle(yd41, reference):
+    # Upright, 5 deg of leeway, by hand: the wind triangle on the track gives the apparent wind angle
+    # from the track, atan2(W sin(TWA), W cos(TWA) + V); the hull's centreline points 5 deg to windward
+    # of the track, so the wind meets the centreline 5 deg further aft. The tables are read at the angle
+    # named; the forces are lift normal to the wind and drag along it, whatever the angle they were
+    # read at, so drive and side force follow from the same triangle.
+    ss = _set(yd41, UPWIND)
+    v, twa, lw = 3.0, 45 * DEG, 5 * DEG
+    f = aero_forces(yd41, ss, v, lw, 0.0, 1.0, 1.0, kn_to_ms(12.0), twa, awa_reference=reference)
+    w = float(f.details["tws_ce"])  # the wind at the CE height (profile tested in test_wind.py)
+    awa = math.atan2(w * math.sin(twa), w * math.cos(twa) + v)
+    table_angle = awa - lw if reference == "centreline" else awa
+    c = sail_set_coefficients(yd41, ss, table_angle, 1.0, 1.0)
+    q = 0.5 * yd41.conditions.rho_air * (w * w + v * v + 2 * w * v * math.cos(twa))
+    assert float(f.awa) == pytest.approx(awa, abs=1e-9)
+    assert float(f.details["CL"]) == pytest.approx(float(c.cl), rel=1e-7)  # |angle| smoothed over 1e-4 rad
+    sails = f.details["sails"]  # without the windage
+    assert float(sails["drive"]) == pytest.approx(q * c.aref * (c.cl * math.sin(awa) - c.cd * math.cos(awa)),
+                                                  rel=1e-6)
+    assert float(sails["side_force"]) == pytest.approx(q * c.aref * (c.cl * math.cos(awa) + c.cd * math.sin(awa)),
+                                                       rel=1e-6)
+
+
+def test_centreline_reading_is_the_track_reading_of_a_boat_without_leeway(yd41):
+    # Leeway turns the hull, not the wind: the centreline reading at (leeway 5 deg, TWA) must give the
+    # coefficients that the track reading gives at zero leeway for the wind 5 deg further aft, i.e. the
+    # same forces a boat without leeway gets at an apparent wind angle 5 deg smaller. At 20-40 deg the
+    # main's and jib's CL rise with the angle (ORC 2023 Tables 5.1, 5.4), so reading at the centreline
+    # gives less lift close-hauled than reading at the track.
+    ss = _set(yd41, UPWIND)
+    v, twa, lw = 3.0, 45 * DEG, 5 * DEG
+    centre = aero_forces(yd41, ss, v, lw, 0.0, 1.0, 1.0, kn_to_ms(12.0), twa)
+    track = aero_forces(yd41, ss, v, lw, 0.0, 1.0, 1.0, kn_to_ms(12.0), twa, awa_reference="track")
+    awa = float(centre.awa)
+    c_aft = sail_set_coefficients(yd41, ss, awa - lw, 1.0, 1.0)
+    assert float(centre.details["CL"]) == pytest.approx(float(c_aft.cl), rel=1e-7)
+    assert float(centre.details["CL"]) < float(track.details["CL"])

@@ -174,3 +174,63 @@ def test_deeper_canoe_body_with_shorter_fin_gives_less_upright_lift():
     tcs = [0.3, 0.45, 0.6, 0.75]
     ext = [upright_lift_per_q_alpha(tc, "extended_keel") for tc in tcs]
     assert all(b < a for a, b in zip(ext, ext[1:]))
+
+
+def test_parabolic_draft_by_hand():
+    # T(x) = 4 Tc xi (1 - xi): Tc amidships, 3/4 Tc at the quarter lengths, 0 at and beyond the ends
+    assert ap.canoe_body_draft_at(5.0, 10.0, 0.4) == pytest.approx(0.4)
+    assert ap.canoe_body_draft_at(2.5, 10.0, 0.4) == pytest.approx(0.3)
+    assert ap.canoe_body_draft_at(7.5, 10.0, 0.4) == pytest.approx(0.3)
+    assert ap.canoe_body_draft_at(10.0, 10.0, 0.4) == 0.0
+    assert ap.canoe_body_draft_at(10.5, 10.0, 0.4) == 0.0
+
+
+def test_rudder_hull_factor_uses_the_draft_at_the_rudder(yd41):
+    # YD-41: rudder root quarter chord 11.0 m aft of the FP on an 11.9 m waterline, Tc 0.40 m, rudder span
+    # 1.15 m. Local draft 4 x 0.40 x (11/11.9)(0.9/11.9) = 0.1119 m; in the linear K&V form
+    # 1 + 1.80 x 0.1119/1.15 = 1.175, against the keel's 1 + 1.80 x 0.40/1.90 = 1.379.
+    h, k, r = yd41.hull, yd41.keel, yd41.rudder
+    t_local = 4 * 0.40 * (11.0 / 11.9) * (0.9 / 11.9)
+    assert ap.canoe_body_draft_at(r.x_qc, h.lwl, h.tc) == pytest.approx(t_local, rel=1e-3)
+    kv = ap.HULL_INFLUENCE_MODELS["kv2009"]
+    assert ap.RUDDER_HULL_MODELS["local_draft"](h, k, r, kv) == pytest.approx(1 + 1.80 * t_local / 1.15, rel=1e-3)
+    assert ap.RUDDER_HULL_MODELS["keel"](h, k, r, kv) == pytest.approx(1 + 1.80 * 0.40 / 1.90, rel=1e-9)
+    assert ap.RUDDER_HULL_MODELS["none"](h, k, r, kv) == 1.0
+    # the extended-fin form with no canoe body above the fin adds nothing
+    ext = ap.HULL_INFLUENCE_MODELS["extended_keel"]
+    assert ext(0.0, r) == pytest.approx(1.0, abs=1e-12)
+    assert 1.0 < ap.RUDDER_HULL_MODELS["local_draft"](h, k, r, ext) < ap.RUDDER_HULL_MODELS["keel"](h, k, r, ext)
+
+
+def test_rudder_hull_factor_changes_only_the_rudders_share(yd41):
+    # The keel's lift and its carry-over are the same for every rudder model; the rudder's carry-over is
+    # (c_rudder - 1) x its own lift.
+    from vpp.hydro.forces import hydro_forces
+
+    out = {m: hydro_forces(yd41, 3.5, 4 * DEG, 15 * DEG, 2 * DEG, rudder_hull=m).details
+           for m in ap.RUDDER_HULL_MODELS}
+    for d in out.values():
+        assert float(d["keel_lift"]) == pytest.approx(float(out["keel"]["keel_lift"]), rel=1e-12)
+        hull_r = float(d["hull_lift"]) - (float(d["c_hull"]) - 1) * float(d["keel_lift"])
+        assert hull_r == pytest.approx((float(d["c_hull_rudder"]) - 1) * float(d["rudder_lift"]), rel=1e-9)
+    assert float(out["none"]["heeled_plane_side_force"]) < float(out["local_draft"]["heeled_plane_side_force"]) \
+        < float(out["keel"]["heeled_plane_side_force"])
+
+
+def test_heel_span_loss_scales_the_lifting_line_by_the_te_ratio(yd41):
+    # Upright the two lifting lines are the same model; heeled 20 deg, the DSYHS effective span of the
+    # YD-41 (Tc/T 0.4/2.3, BWL/Tc 7.95, taper 0.78) is shorter than upright, so the induced drag of each
+    # foil is the upright-span value times (Te(0)/Te(20))^2 at the same lift coefficients.
+    from vpp.hydro.forces import hydro_forces
+
+    h, k = yd41.hull, yd41.keel
+    v = 3.5
+    fn = v / math.sqrt(9.80665 * h.lwl)
+    for heel in (0.0, 20 * DEG):
+        a = hydro_forces(yd41, v, 4 * DEG, heel, 1 * DEG, induced_model="lifting_surface").components
+        b = hydro_forces(yd41, v, 4 * DEG, heel, 1 * DEG, induced_model="lifting_surface_heel").components
+        te0 = float(ap.effective_span_ks1998(fn, 0.0, h.tc, h.tc + k.span, h.bwl, k.taper))
+        te = float(ap.effective_span_ks1998(fn, heel, h.tc, h.tc + k.span, h.bwl, k.taper))
+        for name in ("induced_keel", "induced_rudder"):
+            assert float(b[name]) == pytest.approx(float(a[name]) * (te0 / te) ** 2, rel=1e-9)
+    assert te < te0  # the table's heel trend at this Fn: a loss of span, so more drag

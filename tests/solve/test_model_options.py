@@ -55,6 +55,7 @@ CASES = [
     ("residuary", "default", "upwind", 45, ["resistance"], ["drive"]),
     ("residuary", "gko1992", "upwind", 45, ["resistance"], ["drive"]),
     ("induced", "dsyhs_te", "upwind", 45, ["resistance"], ["drive"]),
+    ("induced", "lifting_surface_heel", "upwind", 45, ["resistance"], ["drive"]),
     ("heel", "le", "upwind", 45, ["resistance"], ["drive"]),
     ("heel", "none", "upwind", 45, ["resistance"], ["drive"]),
     ("keel_xcb", "cubic", "upwind", 45, ["resistance"], ["drive"]),
@@ -70,6 +71,9 @@ CASES = [
     ("keel_residuary", "bare", "upwind", 45, [], ["drive", "resistance"]),
     ("windage", "orc2013", "upwind", 45, ["drive"], ["resistance"]),
     ("windage", "orc_default_crew", "upwind", 45, ["drive"], ["resistance"]),
+    ("sail_awa", "track", "upwind", 45, ["drive", "aero_side_force"], ["resistance"]),
+    ("rudder_hull", "keel", "upwind", 45, ["hydro_side_force"], ["drive"]),
+    ("rudder_hull", "none", "upwind", 45, ["hydro_side_force"], ["drive"]),
 ]
 
 

@@ -6,8 +6,12 @@ the boat heels ``heel`` to leeward about it, so the mast is ``cos(heel) z + sin(
 ``e_perp = (sin lw, cos lw, 0)`` and the sail forces act in the plane normal to the mast, spanned by
 ``e_x`` and ``e_y' = cos(heel) e_perp - sin(heel) z``. In that plane the relative wind is
 ``(u_along, u_across)`` (:func:`vpp.aero.wind.apparent_wind_components`) at angle ``beta_b`` from the
-centreline; ``awa = beta_b + leeway`` from the track. The coefficients are looked up at ``awa``
-(as ORC, which ignores leeway); lift is normal to the wind in that plane and drag along it:
+centreline; ``awa = beta_b + leeway`` from the track. The coefficients are looked up at the angle
+:data:`AWA_REFERENCES` names, by default ``beta_b``, the apparent wind angle from the centreline: the
+sails are sheeted to the hull, the tables are of wind-tunnel and full-scale rigs whose angle is taken
+against the hull, and ORC's own angle (eq 7.2) is the angle between the wind and the boat, which it
+takes as one with the track because its VPP has no leeway in the aero (docs/MODELS.md, "Apparent wind
+angle of the sail tables"). Lift is normal to the wind in that plane and drag along it:
 
     F_x  = q Aref (CL sin beta_b - CD cos beta_b)      (along the centreline)
     F_y' = q Aref (CL cos beta_b + CD sin beta_b)      (heeled-plane heeling force)
@@ -48,6 +52,23 @@ from vpp.util.smooth import smooth_abs
 _SIGN_W = 1e-4  # smoothing of |awa| and sign(awa) [rad]
 
 
+def _lookup_centreline(beta_b, awa):
+    return beta_b
+
+
+def _lookup_track(beta_b, awa):
+    return awa
+
+
+#: The angle the sail coefficient tables are read at, ``f(beta_b, awa) -> angle [rad]`` (the
+#: ``sail_awa`` model option): ``centreline``, the apparent wind angle from the hull centreline in the
+#: heeled sail plane (default); ``track``, the same wind's angle from the track, ``beta_b + leeway``.
+#: The forces are resolved the same way for both (lift normal to the relative wind, drag along it), so
+#: the two differ only in the coefficients: with no leeway they are the same model.
+AWA_REFERENCES = {"centreline": _lookup_centreline, "track": _lookup_track}
+DEFAULT_AWA_REFERENCE = "centreline"
+
+
 @dataclass(frozen=True)
 class AeroForces:
     """Aerodynamic forces and moments on the boat (sails + windage), track frame."""
@@ -78,7 +99,7 @@ def _plane_to_track(fx, fy, leeway, heel):
 
 
 def aero_forces(boat, sail_set, speed, leeway, heel, flat, reef, tws, twa, *, edition=DEFAULT_EDITION,
-                kheff_edition=KHEFF_EDITION, windage_model=DEFAULT_WINDAGE):
+                kheff_edition=KHEFF_EDITION, windage_model=DEFAULT_WINDAGE, awa_reference=DEFAULT_AWA_REFERENCE):
     r"""Aerodynamic forces and moments of a sail set and the windage, ORC 2023 §5 and §7.1.
 
     Parameters
@@ -96,6 +117,8 @@ def aero_forces(boat, sail_set, speed, leeway, heel, flat, reef, tws, twa, *, ed
                                    (:mod:`vpp.aero.coefficients`).
     kheff_edition : str            Key of :data:`vpp.aero.coefficients.KHEFF_EDITIONS`, "2023" (default).
     windage_model : str            Key of :data:`vpp.aero.windage.WINDAGE_MODELS`, "orc2023" (default).
+    awa_reference : str            Key of :data:`AWA_REFERENCES`: the angle the sail tables are read at,
+                                   "centreline" (default) or "track".
 
     Returns
     -------
@@ -114,10 +137,11 @@ def aero_forces(boat, sail_set, speed, leeway, heel, flat, reef, tws, twa, *, ed
     tws_ce = wind_at_height(tws, z_wind, cond.wind_ref_height)
     aws, awa = apparent_wind(tws_ce, twa, speed, leeway, heel)
     beta = awa - leeway
-    awa_abs = smooth_abs(awa, _SIGN_W)
-    sign = awa / awa_abs
+    look = AWA_REFERENCES[awa_reference](beta, awa)
+    look_abs = smooth_abs(look, _SIGN_W)
+    sign = look / look_abs
 
-    c = sail_set_coefficients(boat, sail_set, awa_abs, flat, reef, edition, kheff_edition)
+    c = sail_set_coefficients(boat, sail_set, look_abs, flat, reef, edition, kheff_edition)
     q = 0.5 * rho * aws * aws
     fx = q * c.aref * (c.cl * sign * ca.sin(beta) - c.cd * ca.cos(beta))
     fy = q * c.aref * (c.cl * sign * ca.cos(beta) + c.cd * ca.sin(beta))
@@ -154,7 +178,7 @@ def aero_forces(boat, sail_set, speed, leeway, heel, flat, reef, tws, twa, *, ed
         "CL": c.cl, "CD": c.cd, "CLmax": c.cl_max, "CD0max": c.cd0_max, "KPP": c.kpp, "CE": c.ce,
         "fcdj": c.fcdj, "fcdmult": c.fcdmult, "Aref": c.aref, "heff": c.heff, "z_ce": c.z_ce,
         "z_ce_area": c.z_ce_area, "x_ce": c.x_ce, "sail_areas": c.areas, "tws_ce": tws_ce,
-        "z_wind": z_wind, "beta_body": beta, "windage_drag": windage_total,
+        "z_wind": z_wind, "beta_body": beta, "awa_table": look, "windage_drag": windage_total,
         "windage": windage, "sails": sails, "edition": edition,
     }
     return AeroForces(drive=drive, side_force=side, heel_moment=heel_m, yaw_moment=yaw_m, pitch_moment=pitch_m,

@@ -330,6 +330,45 @@ def hull_influence_extended_keel(tc, keel):
 HULL_INFLUENCE_MODELS = {"extended_keel": hull_influence_extended_keel, "kv2009": hull_influence_kv2009}
 
 
+def canoe_body_draft_at(x, lwl, tc):
+    r"""Canoe-body draft at ``x`` aft of the FP for a parabolic draft distribution [m].
+
+    :math:`T(x) = 4 T_c \xi (1 - \xi)`, :math:`\xi = x/L_{WL}`, zero outside the waterline: the
+    distribution whose mean of :math:`(T/T_c)^2` is the 8/15 of the Munk moment
+    (:data:`vpp.hydro.forces.MUNK_SHAPE`).
+
+    Parameters
+    ----------
+    x : float    Position aft of the forward perpendicular [m].
+    lwl : float  Waterline length [m].
+    tc : float   Canoe-body draft amidships [m].
+    """
+    xi = x / lwl
+    return max(4.0 * tc * xi * (1.0 - xi), 0.0)
+
+
+def _rudder_hull_local(hull, keel, rudder, influence):
+    return influence(canoe_body_draft_at(rudder.x_qc, hull.lwl, hull.tc), rudder)
+
+
+def _rudder_hull_keel(hull, keel, rudder, influence):
+    return influence(hull.tc, keel)
+
+
+def _rudder_hull_none(hull, keel, rudder, influence):
+    return 1.0
+
+
+#: The rudder's hull influence (carry-over) coefficient, ``f(hull, keel, rudder, influence) -> c [-]``
+#: with ``influence`` one of :data:`HULL_INFLUENCE_MODELS` (the ``rudder_hull`` model option):
+#: ``local_draft`` (default), the rudder extended through the canoe body's draft at its own root
+#: quarter chord (:func:`canoe_body_draft_at`) -- the extended-keel idea applied where the rudder meets
+#: the hull; ``keel``, the keel's coefficient, as Keuning & Verwerft (2009) and ydeos apply it to both
+#: foils; ``none``, no carry-over.
+RUDDER_HULL_MODELS = {"local_draft": _rudder_hull_local, "keel": _rudder_hull_keel, "none": _rudder_hull_none}
+DEFAULT_RUDDER_HULL = "local_draft"
+
+
 def heel_factor_kv2009(heel):
     """Keuning & Verwerft 2009 heel reduction c_heel = 1 - 0.382 |phi| [-] (phi [rad])."""
     return 1.0 - 0.382 * tanh_abs(heel, _HEEL_W)

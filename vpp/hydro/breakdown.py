@@ -9,7 +9,7 @@ from vpp.util.units import DEG, KNOT
 _ANGLES = {"alpha_keel", "alpha_rudder", "downwash", "beta0"}
 _UNITS = {
     "froude": "-", "wetted_area_heeled": "m^2", "keel_lift": "N", "rudder_lift": "N", "hull_lift": "N",
-    "heeled_plane_side_force": "N", "cl_keel": "-", "cl_rudder": "-", "c_hull": "-", "c_heel": "-",
+    "heeled_plane_side_force": "N", "cl_keel": "-", "cl_rudder": "-", "c_hull": "-", "c_hull_rudder": "-", "c_heel": "-",
     "keel_ar_e": "-", "rudder_ar_e": "-", "keel_lift_slope": "1/rad", "rudder_lift_slope": "1/rad",
     "effective_span_te": "m", "x_keel": "m", "x_rudder": "m", "x_clr": "m", "munk_moment": "N m",
     "yaw_moment_lift": "N m", "yaw_moment_drag": "N m", "resistance_lateral_offset": "m",

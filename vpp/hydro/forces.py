@@ -90,24 +90,39 @@ class HydroForces:
 def _induced_lifting_surface(s):
     qk, qr = s["q"], s["q_rudder"]
     dk = qk * s["keel_area"] * ap.induced_drag_coefficient(s["c_hull"] * s["cl_keel"], s["ar_keel"])
-    dr = qr * s["rudder_area"] * ap.induced_drag_coefficient(s["c_hull"] * s["cl_rudder"], s["ar_rudder"])
+    dr = qr * s["rudder_area"] * ap.induced_drag_coefficient(s["c_rudder"] * s["cl_rudder"], s["ar_rudder"])
+    return {"induced_keel": dk, "induced_rudder": dr}
+
+
+def _induced_lifting_surface_heel(s):
+    # the lifting line with the span the DSYHS measurements lose with heel: AR_e (Te(phi)/Te(0))^2
+    loss = (s["te"] / s["te_upright"]) ** 2
+    qk, qr = s["q"], s["q_rudder"]
+    dk = qk * s["keel_area"] * ap.induced_drag_coefficient(s["c_hull"] * s["cl_keel"], s["ar_keel"] * loss)
+    dr = qr * s["rudder_area"] * ap.induced_drag_coefficient(s["c_rudder"] * s["cl_rudder"], s["ar_rudder"] * loss)
     return {"induced_keel": dk, "induced_rudder": dr}
 
 
 def _induced_dsyhs_te(s):
     # F_H / q, written without dividing by q so that it stays finite at rest
-    fq = s["c_hull"] * (s["keel_area"] * s["cl_keel"] + ap.RUDDER_SPEED_FACTOR**2 * s["rudder_area"] * s["cl_rudder"])
+    fq = (s["c_hull"] * s["keel_area"] * s["cl_keel"]
+          + s["c_rudder"] * ap.RUDDER_SPEED_FACTOR**2 * s["rudder_area"] * s["cl_rudder"])
     return {"induced": s["q"] * fq**2 / (ca.pi * s["te"] ** 2)}
 
 
-#: Induced-resistance models: ``f(state dict) -> {component name: [N]}``.
-INDUCED_MODELS = {"lifting_surface": _induced_lifting_surface, "dsyhs_te": _induced_dsyhs_te}
+#: Induced-resistance models: ``f(state dict) -> {component name: [N]}``. ``lifting_surface``: per foil
+#: q A (c C_L)^2/(pi e AR_e) (K&V 2009); ``lifting_surface_heel``: the same with AR_e scaled by
+#: (Te(phi, Fn)/Te(0, Fn))^2, the loss of effective span with heel that the DSYHS effective-span
+#: regression measures on hull-keel combinations (K&S 1998); ``dsyhs_te``: F_H^2/(pi Te^2 q) for the whole
+#: hull-keel-rudder system (K&S 1998), whose measured drag includes the hull's leeway drag.
+INDUCED_MODELS = {"lifting_surface": _induced_lifting_surface, "lifting_surface_heel": _induced_lifting_surface_heel,
+                  "dsyhs_te": _induced_dsyhs_te}
 
 
 def hydro_forces(boat, speed, leeway, heel, rudder, *, residuary_model="kk2008",
                  induced_model="lifting_surface", heel_model="ks1998", keel_xcb=ap.DEFAULT_KEEL_XCB,
-                 hull_influence="extended_keel", keel_residuary=ap.DEFAULT_KEEL_RESIDUARY, trim=None,
-                 sinkage=None) -> HydroForces:
+                 hull_influence="extended_keel", keel_residuary=ap.DEFAULT_KEEL_RESIDUARY,
+                 rudder_hull=ap.DEFAULT_RUDDER_HULL, trim=None, sinkage=None) -> HydroForces:
     """Hydrodynamic forces on hull, keel and rudder (module notes give every model and sign).
 
     Parameters
@@ -123,6 +138,7 @@ def hydro_forces(boat, speed, leeway, heel, rudder, *, residuary_model="kk2008",
     keel_xcb : str                    Key of :data:`vpp.hydro.appendages.KEEL_XCB` ("linear" default).
     hull_influence : str              Key of :data:`vpp.hydro.appendages.HULL_INFLUENCE_MODELS`.
     keel_residuary : str              Key of :data:`vpp.hydro.appendages.KEEL_RESIDUARY_MODELS` ("bounded").
+    rudder_hull : str                 Key of :data:`vpp.hydro.appendages.RUDDER_HULL_MODELS` ("local_draft").
     trim, sinkage : numeric or casadi or None
         Bow-down trim [rad] and sinkage at the LCF [m, down]. Given (either), the canoe body's
         residuary and viscous resistance are evaluated at that attitude (:func:`_canoe_body`); both
@@ -143,11 +159,14 @@ def hydro_forces(boat, speed, leeway, heel, rudder, *, residuary_model="kk2008",
     sc_heeled = heeled_wetted_area_ks1998(heel, h.sc, h.bwl, h.tc, h.cm)
     comp = _resistance_components(boat, V, fn, heel, sc_heeled, residuary_model, heel_model, keel_xcb, trim,
                                   sinkage, keel_residuary)
-    lf, lift_hull_k, lift_hull_r, q_r = _foil_lift(boat, q, fn, leeway, heel, cphi, rudder, hull_influence)
+    lf, lift_hull_k, lift_hull_r, q_r = _foil_lift(boat, q, fn, leeway, heel, cphi, rudder, hull_influence,
+                                                   rudder_hull)
     lift_keel, lift_rudder, lift = lf["keel_lift"], lf["rudder_lift"], lf["heeled_plane_side_force"]
     state = {"q": q, "q_rudder": q_r, "keel_area": k.area, "rudder_area": r.area, "c_hull": lf["c_hull"],
+             "c_rudder": lf["c_hull_rudder"],
              "cl_keel": lf["cl_keel"], "cl_rudder": lf["cl_rudder"], "ar_keel": lf["keel_ar_e"],
-             "ar_rudder": lf["rudder_ar_e"], "te": lf["effective_span_te"]}
+             "ar_rudder": lf["rudder_ar_e"], "te": lf["effective_span_te"],
+             "te_upright": ap.effective_span_ks1998(fn, 0.0, h.tc, t_total, h.bwl, k.taper)}
     comp.update(INDUCED_MODELS[induced_model](state))
 
     resistance = sum(comp.values())
@@ -232,7 +251,7 @@ def _resistance_components(boat, V, fn, heel, sc_heeled, residuary_model, heel_m
     return comp
 
 
-def _foil_lift(boat, q, fn, leeway, heel, cphi, rudder, hull_influence):
+def _foil_lift(boat, q, fn, leeway, heel, cphi, rudder, hull_influence, rudder_hull=ap.DEFAULT_RUDDER_HULL):
     """(lift details, hull carry-over of the keel's and the rudder's lift [N], rudder dynamic pressure
     [Pa]): keel and rudder lift in the heeled plane (Keuning & Verwerft 2009 heel factor, zero-lift
     drift and downwash; Whicker-Fehlner slope), the details keyed as :attr:`HydroForces.details`.
@@ -242,7 +261,9 @@ def _foil_lift(boat, q, fn, leeway, heel, cphi, rudder, hull_influence):
     ar_k = ap.effective_aspect_ratio(k.span, k.area)
     ar_r = ap.effective_aspect_ratio(r.span, r.area)
     slope_k, slope_r = ap.lift_curve_slope(ar_k, k.sweep), ap.lift_curve_slope(ar_r, r.sweep)
-    c_hull = ap.HULL_INFLUENCE_MODELS[hull_influence](h.tc, k)
+    influence = ap.HULL_INFLUENCE_MODELS[hull_influence]
+    c_hull = influence(h.tc, k)
+    c_rudder = ap.RUDDER_HULL_MODELS[rudder_hull](h, k, r, influence)
     c_heel = ap.heel_factor_kv2009(heel)
     beta0 = ap.zero_lift_drift_kv2009(heel, h.bwl, h.tc)
     alpha_k = (leeway - beta0) * cphi
@@ -254,7 +275,7 @@ def _foil_lift(boat, q, fn, leeway, heel, cphi, rudder, hull_influence):
     lift_keel = q * k.area * cl_k
     lift_rudder = q_r * r.area * cl_r
     lift_hull_k = (c_hull - 1.0) * lift_keel
-    lift_hull_r = (c_hull - 1.0) * lift_rudder
+    lift_hull_r = (c_rudder - 1.0) * lift_rudder
     lift = lift_keel + lift_rudder + lift_hull_k + lift_hull_r
     te = ap.effective_span_ks1998(fn, heel, h.tc, t_total, h.bwl, k.taper)
     details = {
@@ -269,6 +290,7 @@ def _foil_lift(boat, q, fn, leeway, heel, cphi, rudder, hull_influence):
         "downwash": eps,
         "beta0": beta0,
         "c_hull": c_hull,
+        "c_hull_rudder": c_rudder,
         "c_heel": c_heel,
         "keel_ar_e": ar_k,
         "rudder_ar_e": ar_r,
