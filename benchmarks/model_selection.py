@@ -62,7 +62,7 @@ MARGIN = 0.10
 #: three are left out to keep the study inside its CPU budget on a shared machine.
 FACTORS = {
     "sail_awa": ["track"],
-    "rudder_hull": ["keel", "none"],
+    "rudder_hull": ["local_draft", "none"],
     "kheff": ["older"],
     "windage": ["orc_default_crew", "orc2013"],
     "residuary": ["ks1998", "kk2008"],

@@ -14,7 +14,7 @@ option              registry (its models and sources are documented there)     d
 ``keel_xcb``        :data:`vpp.hydro.appendages.KEEL_XCB`                      ``linear``
 ``hull_influence``  :data:`vpp.hydro.appendages.HULL_INFLUENCE_MODELS`         ``extended_keel``
 ``keel_residuary``  :data:`vpp.hydro.appendages.KEEL_RESIDUARY_MODELS`         ``bounded``
-``rudder_hull``     :data:`vpp.hydro.appendages.RUDDER_HULL_MODELS`            ``local_draft``
+``rudder_hull``     :data:`vpp.hydro.appendages.RUDDER_HULL_MODELS`            ``keel``
 ``sail_edition``    :data:`vpp.aero.coefficients.SAIL_TABLES` editions         ``2023``
 ``kheff``           :data:`vpp.aero.coefficients.KHEFF_EDITIONS`               ``2023``
 ``windage``         :data:`vpp.aero.windage.WINDAGE_MODELS`                    ``orc2023``
@@ -150,7 +150,7 @@ class ModelOptions:
     keel_xcb: str = "linear"
     hull_influence: str = "extended_keel"
     keel_residuary: str = "bounded"
-    rudder_hull: str = "local_draft"
+    rudder_hull: str = "keel"
     sail_edition: str = "2023"
     kheff: str = "2023"
     windage: str = "orc2023"

@@ -72,7 +72,7 @@ CASES = [
     ("windage", "orc2013", "upwind", 45, ["drive"], ["resistance"]),
     ("windage", "orc_default_crew", "upwind", 45, ["drive"], ["resistance"]),
     ("sail_awa", "track", "upwind", 45, ["drive", "aero_side_force"], ["resistance"]),
-    ("rudder_hull", "keel", "upwind", 45, ["hydro_side_force"], ["drive"]),
+    ("rudder_hull", "local_draft", "upwind", 45, ["hydro_side_force"], ["drive"]),
     ("rudder_hull", "none", "upwind", 45, ["hydro_side_force"], ["drive"]),
 ]
 

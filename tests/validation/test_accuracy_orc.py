@@ -49,8 +49,9 @@ def test_median_absolute_speed_error_within_4_percent(points):
 
 #: mean speed bias [%] over these boats' grid points reached by the current model (target |bias| <= 2 %,
 #: missed: light air slow); a two-sided band, so a regression or an unrecorded improvement fails
-#: (-2.94 with the K&K 2008 residuary default, docs/MODELS.md "Model selection"; -3.33 with the earlier blend)
-BIAS_REACHED_PCT, BIAS_BAND_PCT = -2.94, 0.5
+#: (-2.31 with the sail tables read at the centreline AWA, docs/MODELS.md "Apparent wind angle of the sail
+#: tables"; -2.94 at the track AWA with the K&K 2008 residuary default; -3.33 with the earlier blend)
+BIAS_REACHED_PCT, BIAS_BAND_PCT = -2.31, 0.5
 
 
 def test_mean_bias_in_its_band(points):

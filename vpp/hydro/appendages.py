@@ -361,12 +361,14 @@ def _rudder_hull_none(hull, keel, rudder, influence):
 
 #: The rudder's hull influence (carry-over) coefficient, ``f(hull, keel, rudder, influence) -> c [-]``
 #: with ``influence`` one of :data:`HULL_INFLUENCE_MODELS` (the ``rudder_hull`` model option):
-#: ``local_draft`` (default), the rudder extended through the canoe body's draft at its own root
-#: quarter chord (:func:`canoe_body_draft_at`) -- the extended-keel idea applied where the rudder meets
-#: the hull; ``keel``, the keel's coefficient, as Keuning & Verwerft (2009) and ydeos apply it to both
-#: foils; ``none``, no carry-over.
-RUDDER_HULL_MODELS = {"local_draft": _rudder_hull_local, "keel": _rudder_hull_keel, "none": _rudder_hull_none}
-DEFAULT_RUDDER_HULL = "local_draft"
+#: ``keel`` (default), the keel's coefficient, as Keuning & Verwerft (2009) write their model (the
+#: rudder's lift carries c_hull too; ydeos implements it so) and as it was fitted to the DSYHS
+#: hull-keel-rudder measurements; ``local_draft``, the rudder extended through the canoe body's draft
+#: at its own root quarter chord (:func:`canoe_body_draft_at`), the extended-keel idea applied where
+#: the rudder meets the hull; ``none``, no carry-over. The choice was made on ORC certificates,
+#: cross-validated by boat type (docs/MODELS.md, "Rudder hull factor").
+RUDDER_HULL_MODELS = {"keel": _rudder_hull_keel, "local_draft": _rudder_hull_local, "none": _rudder_hull_none}
+DEFAULT_RUDDER_HULL = "keel"
 
 
 def heel_factor_kv2009(heel):

@@ -138,7 +138,7 @@ def hydro_forces(boat, speed, leeway, heel, rudder, *, residuary_model="kk2008",
     keel_xcb : str                    Key of :data:`vpp.hydro.appendages.KEEL_XCB` ("linear" default).
     hull_influence : str              Key of :data:`vpp.hydro.appendages.HULL_INFLUENCE_MODELS`.
     keel_residuary : str              Key of :data:`vpp.hydro.appendages.KEEL_RESIDUARY_MODELS` ("bounded").
-    rudder_hull : str                 Key of :data:`vpp.hydro.appendages.RUDDER_HULL_MODELS` ("local_draft").
+    rudder_hull : str                 Key of :data:`vpp.hydro.appendages.RUDDER_HULL_MODELS` ("keel").
     trim, sinkage : numeric or casadi or None
         Bow-down trim [rad] and sinkage at the LCF [m, down]. Given (either), the canoe body's
         residuary and viscous resistance are evaluated at that attitude (:func:`_canoe_body`); both
