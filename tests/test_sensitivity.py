@@ -59,8 +59,9 @@ def test_recovered_multipliers_and_active_set_are_ipopts(heel_limited):
 
     boat = boat_from_dict(d).boat
     for (_, row), sol in zip(s.polar.table.iterrows(), s.polar.solutions):
-        st = point_state(boat, row, True)
-        k = kkt_at(_equilibrium(boat, row["sail_set"], None, boat.model), st)
+        eq = _equilibrium(boat, row["sail_set"], None, boat.model)
+        st = point_state(eq.boat, row, True)  # the boat as solved: the crew's fore-aft range the model allows
+        k = kkt_at(eq, st)
         np.testing.assert_allclose(k.lam_g, sol.lam_g, rtol=1e-5, atol=1e-6 * np.abs(sol.lam_g).max())
         ipopt = np.abs(sol.lam_x) > 1e-6  # IPOPT's bound multipliers: zero to ~1e-9 where inactive
         movable = st.ubx > st.lbx  # (a grid point's TWA is fixed, active in both)

@@ -41,6 +41,9 @@ class Hull:
     freeboard_fwd: float  #: freeboard at the bow [m]
     freeboard_aft: float  #: freeboard at the stern [m]
     draft: float | None = None  #: maximum draft as the boat file gives it [m] (the models use tc + keel span)
+    #: angle of the stern's run (buttock and counter profile) to the waterline at the waterline's aft end,
+    #: as the boat file gives it [rad]; None: not given (the trimmed hull then uses an estimate)
+    stern_run: float | None = None
 
     @property
     def lcb_pct(self) -> float:

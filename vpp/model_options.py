@@ -18,6 +18,7 @@ option              registry (its models and sources are documented there)     d
 ``kheff``           :data:`vpp.aero.coefficients.KHEFF_EDITIONS`               ``2023``
 ``windage``         :data:`vpp.aero.windage.WINDAGE_MODELS`                    ``orc2023``
 ``coupled``         heave and pitch act on the resistance (:mod:`vpp.solve`)   ``true``
+``crew_fore_aft``   :data:`vpp.solve.variables.CREW_FORE_AFT`                  ``fixed``
 ==================  =========================================================  ===================
 
 The defaults equal the model functions' own keyword defaults (a test checks it), so the default options
@@ -91,6 +92,12 @@ def _kheff():
     return KHEFF_EDITIONS
 
 
+def _crew_fore_aft():
+    from vpp.solve.variables import CREW_FORE_AFT
+
+    return CREW_FORE_AFT
+
+
 def _flag():
     return (True, False)
 
@@ -107,6 +114,7 @@ CHOICES: dict[str, tuple[Callable[[], Iterable], str]] = {
     "kheff": (_kheff, "vpp.aero.coefficients.KHEFF_EDITIONS"),
     "windage": (_windage, "vpp.aero.windage.WINDAGE_MODELS"),
     "coupled": (_flag, "vpp.solve.equilibrium (attitude coupling)"),
+    "crew_fore_aft": (_crew_fore_aft, "vpp.solve.variables.CREW_FORE_AFT"),
 }
 
 #: option -> keyword of :func:`vpp.hydro.forces.hydro_forces`
@@ -136,6 +144,7 @@ class ModelOptions:
     kheff: str = "2023"
     windage: str = "orc2023"
     coupled: bool = True
+    crew_fore_aft: str = "fixed"  # ORC's fixed crew; "free" needs the boat file's hull.stern_run_angle
 
     def __post_init__(self):
         for name, (allowed, _) in CHOICES.items():

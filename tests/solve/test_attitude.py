@@ -7,14 +7,20 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 import pytest
+import yaml
 
 import vpp
+from vpp.config.load import boat_from_dict
+from vpp.errors import InputError
 from vpp.hydro.forces import hydro_forces
+from vpp.hydro.hydrostatics import end_profile_runs
+from vpp.model_options import ModelOptions
 from vpp.solve.equilibrium import _residuals, build_equilibrium, evaluate_outputs
 from vpp.solve.variables import INDEX, NX, bounds, initial_guess
 from vpp.util.units import DEG, KNOT
 
-YD41 = vpp.load_boat(Path(__file__).resolve().parents[2] / "configs" / "yd41.yaml")
+YD41_FILE = Path(__file__).resolve().parents[2] / "configs" / "yd41.yaml"
+YD41 = vpp.load_boat(YD41_FILE)
 ATTITUDE = [INDEX["trim"], INDEX["sinkage"], INDEX["crew_x"]]
 
 
@@ -54,13 +60,36 @@ def test_coupled_resistance_follows_the_attitude():
     assert evaluate_outputs(eq, x, 6.0)["resistance"] != pytest.approx(level, rel=1e-3)
 
 
-def test_crew_x_is_fixed_at_the_lcb_when_uncoupled():
-    lo, hi = bounds(YD41, 0.5, 0.5, coupled=False)
+def _free_crew_boat(stern_run_deg=12.0):
+    d = yaml.safe_load(YD41_FILE.read_text())
+    d["hull"]["stern_run_angle"], d["model"] = stern_run_deg, {"crew_fore_aft": "free"}
+    return boat_from_dict(d, source="yd41.yaml").boat
+
+
+def test_crew_x_is_at_the_lcb_by_default_and_when_uncoupled():
+    fixed = build_equilibrium(YD41, YD41.sail_set("upwind")).boat  # the default: ORC's fixed crew
+    for coupled in (True, False):
+        lo, hi = bounds(fixed, 0.5, 0.5, coupled=coupled)
+        assert lo[INDEX["crew_x"]] == hi[INDEX["crew_x"]] == 0.0
+    free = build_equilibrium(_free_crew_boat(), YD41.sail_set("upwind")).boat
+    lo, hi = bounds(free, 0.5, 0.5, coupled=False)
     assert lo[INDEX["crew_x"]] == hi[INDEX["crew_x"]] == 0.0
-    lo, hi = bounds(YD41, 0.5, 0.5)
-    fwd, aft = YD41.stability.crew_x_range
+    lo, hi = bounds(free, 0.5, 0.5)
+    fwd, aft = YD41.stability.crew_x_range  # the boat file's [4.80, 8.20] m aft of the FP
     assert lo[INDEX["crew_x"]] == pytest.approx(fwd - YD41.hull.lcb_fpp)
     assert hi[INDEX["crew_x"]] == pytest.approx(aft - YD41.hull.lcb_fpp)
+
+
+def test_free_crew_without_a_stern_run_is_refused():
+    with pytest.raises(InputError, match=r"model\.crew_fore_aft = 'free': needs hull\.stern_run_angle"):
+        build_equilibrium(YD41, YD41.sail_set("upwind"), model=ModelOptions(crew_fore_aft="free"))
+
+
+def test_given_stern_run_sets_how_far_the_aft_waterline_end_moves():
+    """1/tan of the run: 12 deg -> 4.705 m of waterline per m of immersion at the stern (hand value);
+    none given -> the 10 deg estimate, 5.671 m/m."""
+    assert end_profile_runs(_free_crew_boat(12.0).hull)[1] == pytest.approx(4.7046, rel=1e-4)
+    assert end_profile_runs(YD41.hull)[1] == pytest.approx(5.6713, rel=1e-4)
 
 
 def test_yd41_beat_at_20_kn_trims_bow_down_and_the_coupling_changes_the_speed(beat20):
@@ -68,9 +97,21 @@ def test_yd41_beat_at_20_kn_trims_bow_down_and_the_coupling_changes_the_speed(be
     assert on["status"] == off["status"] == "ok"
     assert on["trim_deg"] > 0.01  # the sails' drive above the keel's drag pushes the bow down
     assert abs(on["boat_speed_kn"] - off["boat_speed_kn"]) > 1e-3
-    fwd, aft = YD41.stability.crew_x_range
-    assert fwd - 1e-6 <= on["crew_x_m"] <= aft + 1e-6
+    assert on["crew_x_m"] == pytest.approx(YD41.hull.lcb_fpp)  # ORC's fixed crew, coupled or not
     assert off["crew_x_m"] == pytest.approx(YD41.hull.lcb_fpp)
+
+
+def test_free_crew_moves_within_its_range_and_is_never_slower(beat20):
+    """Freeing a variable cannot lower the optimum: the free crew's beat is at least the fixed crew's
+    (to the solver's tolerance), with the crew inside the boat file's range."""
+    free = _free_crew_boat()
+    on = vpp.solve_polar(free, tws=[20], twa=[52], run=False, sail_sets=["upwind"]).beat().iloc[0]
+    fixed = vpp.solve_polar(free, tws=[20], twa=[52], run=False, sail_sets=["upwind"],
+                            model={"crew_fore_aft": "fixed"}).beat().iloc[0]
+    assert on["status"] == fixed["status"] == "ok"
+    fwd, aft = free.stability.crew_x_range
+    assert fwd - 1e-6 <= on["crew_x_m"] <= aft + 1e-6
+    assert on["vmg_kn"] >= fixed["vmg_kn"] - 1e-4
 
 
 def test_heave_and_pitch_balances_hold_at_the_solution(beat20):

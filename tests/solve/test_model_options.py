@@ -73,8 +73,12 @@ CASES = [
 ]
 
 
+#: options that act on the bounds, not on the forces at a given state (tested in tests/solve/test_attitude.py)
+BOUNDS_CASES = {("crew_fore_aft", "free")}
+
+
 def test_every_option_value_is_in_a_case():
-    covered = {(o, v) for o, v, *_ in CASES}
+    covered = {(o, v) for o, v, *_ in CASES} | BOUNDS_CASES
     defaults = ModelOptions().as_dict()
     for option, (allowed, _) in CHOICES.items():
         for value in allowed():
@@ -155,6 +159,24 @@ def test_solve_polar_records_the_model_and_changes_with_it():
     assert other.table["boat_speed_kn"].iloc[0] != base.table["boat_speed_kn"].iloc[0]
     with pytest.raises(InputError, match=r"model\.heel = 'x': must be one of ks1998, le, none"):
         vpp.solve_polar(boat, model={"heel": "x"}, **kw)
+
+
+def test_free_crew_reaches_the_bounds_only_with_a_stern_run(tmp_path):
+    """The boat file's crew_fore_aft = free opens stability.crew_x_range to the solver; without the
+    hull's stern run it is refused, in the boat file and on the command line alike (exit 2, one line)."""
+    with pytest.raises(InputError) as e:
+        _boat({"crew_fore_aft": "free"})
+    assert "model.crew_fore_aft = 'free': needs hull.stern_run_angle" in str(e.value)
+    d = copy.deepcopy(DATA)
+    d["hull"]["stern_run_angle"], d["model"] = 12.0, {"crew_fore_aft": "free"}
+    free = boat_from_dict(d, source="yd41.yaml").boat
+    eq = build_equilibrium(free, free.sail_set("upwind"))
+    assert eq.boat.stability.crew_x_range == free.stability.crew_x_range == tuple(DATA["stability"]["crew_x_range"])
+    assert build_equilibrium(_boat(), _boat().sail_set("upwind")).boat.stability.crew_x_range is None
+    r = _cli(["polar", str(BOAT_FILE), "--model", "crew_fore_aft=free", "--tws", "10", "--twa", "90", "--calm",
+              "--jobs", "1", "--quiet", "--out", str(tmp_path)])
+    assert r.exit_code == 2 and r.output.count("\n") == 1, r.output
+    assert "needs hull.stern_run_angle" in r.output and not list(tmp_path.iterdir())
 
 
 def test_unknown_option_or_value_in_the_boat_file_is_one_line():

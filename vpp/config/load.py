@@ -227,6 +227,9 @@ def _build(spec: BoatSpec, src: str, digest: str) -> LoadResult:
                   sail_sets=tuple(sets), stability=stability, inertia=inertia, limits=limits, conditions=cond,
                   estimated=tuple(dict.fromkeys(p for p, _ in e.carried + e.items)), source_hash=digest,
                   model=ModelOptions(**spec.model.model_dump()))
+    if boat.model.crew_fore_aft == "free" and hull.stern_run is None:
+        _fail("model.crew_fore_aft = 'free': needs hull.stern_run_angle (the stern's run, 2-30 deg; the free "
+              "crew's gain comes from it); or use crew_fore_aft = fixed", src, "model.crew_fore_aft")
     check_plausible(boat, src)
     range_warnings = dsyhs_range_warnings(hull) + keel_residuary_range_warnings(hull, keel, xcb=boat.model.keel_xcb) + draft_warnings(hull, keel)
     return LoadResult(boat, tuple(e.items), tuple(range_warnings), tuple(e.carried))
@@ -354,7 +357,7 @@ def _hull(spec: BoatSpec, src: str, e: est.Estimates, keel, rudder, lcb_fpp: flo
     fa = h.freeboard_aft if h.freeboard_aft is not None else e.guess("hull.freeboard_aft", 0.85 * ff, "0.85 freeboard_fwd")
     return b.Hull(lwl=h.lwl, bwl=h.bwl, tc=h.tc, volume=volume, displacement=mass, lcb_fpp=lcb_fpp, lcf_fpp=lcf_fpp,
                   cp=cp, cm=cm, aw=aw, sc=sc, loa=h.loa, boa=h.boa, freeboard_fwd=ff, freeboard_aft=fa,
-                  draft=h.draft)
+                  draft=h.draft, stern_run=None if h.stern_run_angle is None else h.stern_run_angle * DEG)
 
 
 def _rig(spec: BoatSpec, src: str, e: est.Estimates, hull: b.Hull, keel: b.Appendage):

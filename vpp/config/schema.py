@@ -103,6 +103,8 @@ class HullSpec(_Strict):
     draft: float | None = Field(None, ge=0.05, le=15, description="maximum draft [m]")
     freeboard_fwd: float | None = Field(None, ge=0.05, le=10, description="freeboard at the bow [m]")
     freeboard_aft: float | None = Field(None, ge=0.05, le=10, description="freeboard at the stern [m]")
+    stern_run_angle: float | None = Field(None, ge=2, le=30, description="angle of the stern's run (buttock and "
+                                          "counter) to the waterline at its aft end, from the lines [deg]")
 
 
 class BulbSpec(_Strict):

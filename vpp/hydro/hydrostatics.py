@@ -205,11 +205,12 @@ def end_profile_runs(hull) -> tuple[float, float]:
     """Horizontal run of the bow and stern profiles per metre of immersion at the waterline ends [-].
 
     Bow: the stem taken straight from the end of the waterline to the sheer at the end of LOA
-    (``BOW_OVERHANG_SHARE`` of LOA - LWL over ``freeboard_fwd``). Stern: 1/tan(``STERN_RUN_ANGLE``).
-    Both are estimates, not measured profiles.
+    (``BOW_OVERHANG_SHARE`` of LOA - LWL over ``freeboard_fwd``), an estimate. Stern: 1/tan of the
+    boat file's ``hull.stern_run``, or of the estimate ``STERN_RUN_ANGLE`` where it gives none.
     """
     over = max(hull.loa - hull.lwl, 0.0)
-    return BOW_OVERHANG_SHARE * over / hull.freeboard_fwd, 1.0 / math.tan(STERN_RUN_ANGLE)
+    run = STERN_RUN_ANGLE if hull.stern_run is None else hull.stern_run
+    return BOW_OVERHANG_SHARE * over / hull.freeboard_fwd, 1.0 / math.tan(run)
 
 
 def overhangs(hull) -> tuple[float, float]:

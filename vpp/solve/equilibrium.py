@@ -14,8 +14,9 @@ Balances (each residual scaled to order one):
 
 Coupled (the default, ``coupled=True``) the canoe body's resistance is evaluated at the trim and
 sinkage the last two balances find (:func:`vpp.hydro.forces.hydro_forces` with ``trim``/``sinkage``),
-so all six balances act on one another, and the crew's fore-aft position ``crew_x`` is a decision
-variable. Uncoupled, the resistance is that of the static hull, trim and sinkage are only reported,
+so all six balances act on one another; the crew's fore-aft position ``crew_x`` is held at the LCB
+(ORC's sailing trim), or is a decision variable with ``model.crew_fore_aft = free``
+(:data:`vpp.solve.variables.CREW_FORE_AFT`). Uncoupled, the resistance is that of the static hull, trim and sinkage are only reported,
 the crew is held at the LCB and the trim is that of the drive-resistance couple alone: exactly the
 model before the coupling, a four-degree-of-freedom balance with trim and sinkage reported.
 
@@ -57,7 +58,7 @@ from vpp.solve.chatter import NAN_NOTE, captured_casadi_warnings
 from vpp.solve.fast_sx import sx_fast_paths
 from vpp.solve.ipm import CompiledIpm
 from vpp.solve.lift import lift_constants, lifted_structure
-from vpp.solve.variables import INDEX, NX, SCALE
+from vpp.solve.variables import INDEX, NX, SCALE, crew_placed
 
 REEF_TIE_BREAK = 1e-4  #: scaled-objective cost of one unit of reef (flat costs nothing)
 
@@ -186,6 +187,7 @@ def build_equilibrium(boat: Boat, sail_set: SailSet, *, added_resistance: Callab
     model = boat.model if model is None else model
     if coupled is not None:
         model = replace(model, coupled=coupled)
+    boat = crew_placed(boat, model.crew_fore_aft)  # the crew's fore-aft range the model allows
     hydro_options = model.hydro_keywords() | (hydro_options or {})
     reads = (boat, sail_set, hydro_options, model.coupled, model.aero_keywords())  # what the trace reads
     trace = functools.partial(_trace_graph, boat, sail_set, added_resistance, *reads[2:])

@@ -24,10 +24,12 @@ IPOPT sees ``x_scaled = x / SCALE``, so every variable is of order one.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
 from vpp.boat import Boat
+from vpp.errors import InputError
 from vpp.util.units import DEG
 
 NAMES = ("speed", "leeway", "heel", "rudder", "flat", "reef", "trim", "sinkage", "crew", "twa", "crew_x")
@@ -38,8 +40,37 @@ NX = len(NAMES)
 SCALE = np.array([5.0, 5 * DEG, 20 * DEG, 5 * DEG, 1.0, 1.0, 1 * DEG, 0.05, 1.0, 1.0, 1.0])
 
 
+#: Where the crew's centre sits fore and aft (model option ``crew_fore_aft``):
+#:
+#: * ``fixed`` -- at the LCB, where its weight trims nothing: the hull's particulars are those of the
+#:   boat floating with its crew aboard, as at ORC's "sailing trim" (ORC VPP Documentation 2019,
+#:   section 4.2.2; only its title was reachable), at which ORC sails every boat with its crew in one
+#:   place fore and aft. The default.
+#: * ``free`` -- a decision variable within ``stability.crew_x_range``. Moving the crew aft pays only
+#:   through the stern's run lengthening the waterline, so this needs the run from the boat file
+#:   (``hull.stern_run_angle``): with the estimated 10 deg run the optimum sat at the aft bound at most
+#:   points and flipped between bounds on neighbouring wind speeds.
+CREW_FORE_AFT = ("fixed", "free")
+
+
+def crew_placed(boat: Boat, crew_fore_aft: str) -> Boat:
+    """``boat`` with the crew's fore-aft range that ``crew_fore_aft`` (:data:`CREW_FORE_AFT`) allows:
+    none (at the LCB) when fixed; the boat file's or estimated ``stability.crew_x_range`` when free,
+    which needs ``hull.stern_run`` (raises :class:`vpp.errors.InputError` naming it otherwise)."""
+    if crew_fore_aft == "fixed":
+        if boat.stability.crew_x_range is None:
+            return boat
+        return replace(boat, stability=replace(boat.stability, crew_x_range=None))
+    if boat.hull.stern_run is None:
+        raise InputError("model.crew_fore_aft = 'free': needs hull.stern_run_angle in the boat file (the "
+                         "stern's run, 2-30 deg; the free crew's gain comes from it); or use crew_fore_aft = fixed",
+                         field="model.crew_fore_aft")
+    return boat
+
+
 def crew_x_bounds(boat: Boat) -> tuple[float, float]:
-    """Fore-aft range of the crew centre, aft of the LCB [m] (``stability.crew_x_range``; none: at the LCB)."""
+    """Fore-aft range of the crew centre, aft of the LCB [m] (``stability.crew_x_range``; none: at the LCB;
+    :func:`crew_placed` sets it from the model option)."""
     rng = boat.stability.crew_x_range
     if rng is None:
         return 0.0, 0.0

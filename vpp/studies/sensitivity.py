@@ -67,7 +67,7 @@ import pandas as pd
 
 from vpp.boat import Boat
 from vpp.errors import InputError
-from vpp.solve.variables import INDEX, NAMES, NX, SCALE, bounds
+from vpp.solve.variables import INDEX, NAMES, NX, SCALE, bounds, crew_placed
 from vpp.util.units import DEG, KNOT
 
 STEP = 1e-4  #: relative central-difference step on a parameter (module notes) [-]
@@ -524,10 +524,12 @@ def sensitivity(boat, params: Sequence[str], tws: Sequence[float] | None = None,
     pert = []
     for i, par in enumerate(pars):
         signs = SCHEMES[scheme]
-        pert.append(_Perturbed(par, tuple(perturbed_boat(data, par, 1 + s * step) for s in signs), signs, model))
+        boats = tuple(crew_placed(perturbed_boat(data, par, 1 + s * step), model.crew_fore_aft) for s in signs)
+        pert.append(_Perturbed(par, boats, signs, model))
         if progress:
             progress(i + 1, len(pars))
-    points = point_sensitivities(polar, base, pert, step, model)
+    # the crew's fore-aft range as the solve had it (vpp.solve.variables.crew_placed)
+    points = point_sensitivities(polar, crew_placed(base, model.crew_fore_aft), pert, step, model)
     summary = summary_table(polar.table, points, pars, per)
     t2 = time.perf_counter()
     meta = {"boat": base.name, "step": step, "scheme": scheme, "per": per, "polar_seconds": t1 - t0, "sensitivity_seconds": t2 - t1,
