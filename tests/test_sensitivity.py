@@ -147,3 +147,51 @@ def test_cli_writes_table_csv_and_tornado(tmp_path):
         assert (tmp_path / name).stat().st_size > 100
     bad = CliRunner().invoke(main, ["sensitivity", str(YD41), "--param", "rig.P", "--per", "x", "--out", str(tmp_path)])
     assert bad.exit_code == 2 and "--per" in bad.output
+
+
+def test_displacement_moves_the_volume_and_draft_by_a_parallel_sinkage(data):
+    """+5 % of the YD-41's 6,500 kg: 325 kg / 1,025 kg/m^3 = 0.31707 m^3 more canoe body, carried by a
+    layer over the 26.75 m^2 waterplane 11.853 mm deep (hand values); the keel and the GZ arms are held."""
+    par = parameter(data, "hull.displacement")
+    b0, b1 = perturbed_boat(data, par, 1.0), perturbed_boat(data, par, 1.05)
+    assert b1.hull.displacement == pytest.approx(6825.0, rel=1e-12)
+    assert b1.hull.volume == pytest.approx(6.05 + 0.317073, abs=1e-6)
+    assert b1.hull.tc == pytest.approx(0.40 + 0.0118532, abs=1e-7)
+    assert b1.keel.span == pytest.approx(b0.keel.span, rel=1e-12)  # the maximum draft moved with Tc
+    assert b1.stability.gz == b0.stability.gz
+    # the layer's centre is the LCF, 0.37 m aft of the LCB: the LCB moves aft by 0.317 x 0.369 / 6.367 m
+    assert b1.hull.lcb_fpp - b0.hull.lcb_fpp == pytest.approx(0.317073 * 0.3689 / 6.367073, rel=2e-3)
+    assert b1.hull.sc > b0.hull.sc and b1.hull.cp > b0.hull.cp
+
+
+def test_heavier_with_consistent_hydrostatics_is_slower_up_and_downwind_at_6_kn(data):
+    """At 6 kn TWS the YD-41 is nowhere near its righting-moment limit, so +5 % displacement (the
+    hydrostatics moved with it, the same GZ arms) can only add resistance: slower beat and run VMG."""
+    par = parameter(data, "hull.displacement")
+    beat, run = [], []
+    for f in (1.0, 1.05):
+        p = solve_polar(perturbed_boat(data, par, f), [6], [90], waves=None, sail_sets=["upwind", "A2"])
+        beat.append(float(p.beat()["vmg_kn"].iloc[0]))
+        run.append(abs(float(p.run()["vmg_kn"].iloc[0])))
+    assert beat[1] < beat[0] - 1e-3 and run[1] < run[0] - 1e-3, (beat, run)
+
+
+def test_rig_dimensions_scale_the_sail_areas_they_set(data):
+    """Main 0.5 P E (1 + roach): P x 1.1 gives 51.1 x 1.1 m^2. Headsail 0.5 sqrt(I^2 + J^2) LPG: I x 1.1
+    gives 45.9 x sqrt(17.82^2 + 5.1^2) / sqrt(16.2^2 + 5.1^2) = 45.9 x 1.091359 m^2 (hand value)."""
+    b = perturbed_boat(data, parameter(data, "rig.P"), 1.1)
+    assert b.sails[0].area == pytest.approx(51.1 * 1.1, rel=1e-12)
+    b = perturbed_boat(data, parameter(data, "rig.I"), 1.1)
+    assert b.sails[1].area == pytest.approx(45.9 * 1.091359, rel=1e-6)
+    assert b.sails[0].area == pytest.approx(51.1, rel=1e-12)  # I does not set the main
+
+
+def test_cli_says_what_a_parameter_moves_with_it(tmp_path):
+    from click.testing import CliRunner
+
+    from vpp.cli import main
+
+    r = CliRunner().invoke(main, ["sensitivity", str(YD41), "--param", "hull.displacement", "--tws", "10",
+                                  "--twa", "90", "--sail-set", "upwind", "--no-png", "--out", str(tmp_path)])
+    assert r.exit_code == 0, r.output
+    assert "hull.displacement also moves hull.volume, tc" in r.output

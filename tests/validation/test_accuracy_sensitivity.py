@@ -1,7 +1,8 @@
 """Sensitivity sanity of the YD-41 at 12 kn TWS (issue 7 item 5): each change has the sign a designer expects.
 
 One change at a time to ``configs/yd41.yaml`` (``vpp.validation.polars.variants``): +10 % sail area, +10 %
-displacement and volume, +10 % GZ, +0.2 m keel span. Signs expected: more sail -> faster upwind and
+displacement with the volume, draft and form moved by a parallel sinkage (``vpp.studies.sensitivity.LINKS``),
++10 % GZ, +0.2 m keel span. Signs expected: more sail -> faster upwind and
 downwind; more displacement -> slower; more righting moment -> faster upwind; deeper keel -> faster
 upwind. Changes are compared to 0.001 kn (the VMG optimum converges far tighter than that).
 """
@@ -41,8 +42,9 @@ def test_more_displacement_with_its_righting_moment_beats_more_displacement_alon
     """+10 % displacement with the GZ arms kept also carries +10 % righting moment, so upwind it must do
     better than the same displacement with the righting moment held (the only difference between the
     two variants is the extra righting moment, which is faster upwind by the test below). Whether the
-    net upwind change is then positive or negative is the boat's, not a rule: on the YD-41 it is +0.006
-    kn, which is why "more displacement is slower upwind" was a wrong expectation (a strict xfail before)."""
+    net upwind change is then positive or negative is the boat's, not a rule: at 12 kn it depends on how
+    close the boat sails to its heel limit (the rule that holds everywhere, heavier is slower at 6 kn
+    where the righting moment does not limit, is tests/test_sensitivity.py's)."""
     kept = _d(sens, "+10 % displacement and volume", "d_beat")
     held = _d(sens, "+10 % displacement and volume, righting moment held (GZ / 1.1)", "d_beat")
     assert kept > held + EPS

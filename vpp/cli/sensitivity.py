@@ -75,6 +75,8 @@ def sensitivity(boat_file, params, tws_text, twa_text, per_text, sail_sets, out_
         paths.append(plot_tornado(s, os.path.join(out_dir, f"{stem}_sensitivity.png")))
     if not quiet:
         click.echo(f"{s.polar.boat_name}: design sensitivities (per unit of each parameter and per {100 * per:g} %)")
+        for note in s.meta["linked"]:
+            click.echo(note)
         for line in _table(s):
             click.echo(line)
         m = s.meta

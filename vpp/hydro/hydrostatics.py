@@ -191,6 +191,41 @@ def trim_moment(boat, couple, vertical_forces=(), crew_offset=0.0, vertical_mome
     return m - boat.stability.crew_mass * boat.conditions.g * crew_offset
 
 
+@dataclass(frozen=True)
+class SunkHull:
+    """Canoe-body particulars after a parallel sinkage (floats, SI; the others are unchanged)."""
+
+    sinkage: float  #: parallel sinkage [m]
+    volume: float  #: canoe-body volume [m^3]
+    tc: float  #: canoe-body draft [m]
+    cm: float  #: midship-section coefficient [-]
+    cp: float  #: prismatic coefficient [-]
+    sc: float  #: upright canoe-body wetted area [m^2]
+    lcb_fpp: float  #: LCB aft of the forward perpendicular [m]
+
+
+def parallel_sinkage(hull, added_volume: float) -> SunkHull:
+    r"""The canoe body carrying ``added_volume`` [m^3] more (a heavier boat), by linear hydrostatics [LE]:
+    a parallel sinkage :math:`s = \Delta V/A_w`, wall-sided at the waterline, so that
+
+    * :math:`V' = V + A_w s`, :math:`T_c' = T_c + s`, midship area :math:`A_x' = A_x + B_{WL} s`;
+    * :math:`C_m' = A_x'/(B_{WL} T_c')`, :math:`C_p' = V'/(A_x' L_{WL})`;
+    * the added layer's centre is the LCF: :math:`x_B' = x_B + A_w s (x_F - x_B)/V'`;
+    * wetted area :math:`S_c' = S_c \sqrt{V'/V}` at the same LWL [GKO] (:func:`trimmed_hull`'s scaling).
+
+    LWL, BWL, Aw and the LCF are held: the waterline's ends are not moved along the bow and stern
+    profiles (that would rest on their estimated runs). The same relations as :func:`trimmed_hull` at
+    zero trim with the ends held; ``added_volume`` 0 returns the particulars exactly.
+    """
+    s = added_volume / hull.aw
+    v_new = hull.volume + hull.aw * s
+    ax = hull.cm * hull.bwl * hull.tc
+    ax_new = ax + hull.bwl * s
+    return SunkHull(sinkage=s, volume=v_new, tc=hull.tc + s, cm=ax_new / (hull.bwl * (hull.tc + s)),
+                    cp=v_new / (ax_new * hull.lwl), sc=hull.sc * math.sqrt(v_new / hull.volume),
+                    lcb_fpp=hull.lcb_fpp + hull.aw * s * (hull.lcf_fpp - hull.lcb_fpp) / v_new)
+
+
 #: Share of the overhang LOA - LWL ahead of the forward perpendicular [-] (the rest is the stern's).
 #: A local estimate: modern bows are near plumb, sterns carry the longer overhang.
 BOW_OVERHANG_SHARE = 0.3

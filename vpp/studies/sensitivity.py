@@ -138,14 +138,106 @@ def parameter(data: dict, path: str) -> Parameter:
 
 
 def perturbed_boat(data: dict, par: Parameter, factor: float) -> Boat:
-    """The boat with ``par`` at ``factor`` times its nominal value, loaded as ``vpp polar`` loads
-    a file (schema, checks, estimates)."""
+    """The boat with ``par`` at ``factor`` times its nominal value and the numbers it moves with it
+    (:data:`LINKS`), loaded as ``vpp polar`` loads a file (schema, checks, estimates)."""
     from vpp.config.load import boat_from_dict
 
+    new = par.apply(data, par.value * factor)
+    link = LINKS.get(par.path)
     try:
-        return boat_from_dict(par.apply(data, par.value * factor), source="").boat
+        if link is not None:
+            link[0](data, new, factor)
+        return boat_from_dict(new, source="").boat
     except InputError as e:
         raise InputError(f"--param {par.path} x {factor:g}: {e}", field=par.path) from None
+
+
+# ============================================================================ what a parameter moves with it
+def _given(data: dict, path: str) -> bool:
+    from vpp.studies.batch import get_path, parse_path
+
+    return get_path(data, parse_path(path)) is not None
+
+
+def _scale(data: dict, path: str, factor: float) -> None:
+    from vpp.studies.batch import get_path, parse_path, set_path
+
+    tokens = parse_path(path)
+    set_path(data, tokens, float(get_path(data, tokens)) * factor)
+
+
+def _hydrostatics_follow(old: dict, new: dict, factor: float) -> None:
+    """A heavier (or larger-volume) boat floats deeper: the canoe body carries the added volume by a
+    parallel sinkage (:func:`vpp.hydro.hydrostatics.parallel_sinkage`). The file's displacement and
+    volume move together (rho dV), and so do the particulars the file gives: Tc, Cm, Cp, Sc, LCB, the
+    maximum draft (the keel's span is unchanged) and the freeboards. The GZ arms, GM and the
+    appendages are held."""
+    from vpp.config.load import boat_from_dict
+    from vpp.hydro.hydrostatics import parallel_sinkage
+
+    boat = boat_from_dict(old, source="").boat
+    h, rho, o = boat.hull, boat.conditions.rho_water, old["hull"]
+    if new["hull"].get("displacement") != o.get("displacement"):
+        dv = (float(new["hull"]["displacement"]) - h.displacement) / rho
+    else:
+        dv = float(new["hull"]["volume"]) - h.volume
+    sunk, hn = parallel_sinkage(h, dv), new["hull"]
+    if o.get("displacement") is not None:
+        hn["displacement"] = h.displacement + rho * dv
+    if o.get("volume") is not None:
+        hn["volume"] = sunk.volume
+    hn["tc"] = sunk.tc
+    for key in ("cm", "cp", "sc"):
+        if o.get(key) is not None:
+            hn[key] = getattr(sunk, key)
+    if o.get("lcb") is not None:
+        hn["lcb"] = (0.5 - sunk.lcb_fpp / h.lwl) * 100.0
+    if o.get("draft") is not None:
+        hn["draft"] = float(o["draft"]) + sunk.sinkage
+    for key in ("freeboard_fwd", "freeboard_aft"):
+        if o.get(key) is not None:
+            hn[key] = float(o[key]) - sunk.sinkage
+
+
+def _main_area_follows(old: dict, new: dict, factor: float) -> None:
+    """The mainsail's area 0.5 P E (1 + roach) is proportional to P and to E: a given area scales with them."""
+    if _given(old, "sails.main.area"):
+        _scale(new, "sails.main.area", factor)
+
+
+def _headsail_areas_follow(old: dict, new: dict, factor: float) -> None:
+    """A headsail's area 0.5 sqrt(I^2 + J^2) LPG (the loader's estimate): given areas scale by its ratio."""
+    from vpp.config.estimate import jib_area
+
+    def area(d):
+        r = d["rig"]
+        return jib_area(float(r["I"]), float(r["J"]), float(r.get("LPG") or r["J"]))
+
+    ratio = area(new) / area(old)
+    for i, hs in enumerate(old.get("sails", {}).get("headsails") or []):
+        if hs.get("area") is not None:
+            _scale(new, f"sails.headsails[{i}].area", ratio)
+
+
+#: parameter path -> (function(old data, new data, factor) moving what a designer means with it, in place;
+#: what it moves, for the output). A parameter not listed here moves alone.
+LINKS = {
+    "hull.displacement": (_hydrostatics_follow, "hull.volume, tc, cm, cp, sc, lcb, draft and freeboards where "
+                                                "given (parallel sinkage); GZ arms held"),
+    "hull.volume": (_hydrostatics_follow, "hull.displacement, tc, cm, cp, sc, lcb, draft and freeboards where "
+                                          "given (parallel sinkage); GZ arms held"),
+    "rig.P": (_main_area_follows, "sails.main.area where given (area proportional to P)"),
+    "rig.E": (_main_area_follows, "sails.main.area where given (area proportional to E)"),
+    "rig.I": (_headsail_areas_follow, "sails.headsails[*].area where given (0.5 sqrt(I^2 + J^2) LPG)"),
+    "rig.J": (_headsail_areas_follow, "sails.headsails[*].area where given (0.5 sqrt(I^2 + J^2) LPG)"),
+    "rig.LPG": (_headsail_areas_follow, "sails.headsails[*].area where given (0.5 sqrt(I^2 + J^2) LPG)"),
+}
+
+
+def linked_note(path: str) -> str | None:
+    """One line saying what ``path`` moves with it (:data:`LINKS`), or None."""
+    link = LINKS.get(path)
+    return None if link is None else f"{path} also moves {link[1]}"
 
 
 # ============================================================================ the point and its KKT system
@@ -535,5 +627,6 @@ def sensitivity(boat, params: Sequence[str], tws: Sequence[float] | None = None,
     meta = {"boat": base.name, "step": step, "scheme": scheme, "per": per, "polar_seconds": t1 - t0, "sensitivity_seconds": t2 - t1,
             "residual_functions_built": sum(len(p.functions) for p in pert), "waves": "calm water",
             "warnings": ([f"{source}: the boat file's waves block is ignored (sensitivities are in calm water)"]
-                         if base.sea is not None else [])}
+                         if base.sea is not None else []),
+            "linked": [n for n in (linked_note(p.path) for p in pars) if n]}
     return Sensitivity(polar, points, summary, pars, per, meta)
