@@ -20,6 +20,7 @@ option              registry (its models and sources are documented there)     d
 ``windage``         :data:`vpp.aero.windage.WINDAGE_MODELS`                    ``orc2023``
 ``sail_awa``        :data:`vpp.aero.forces.AWA_REFERENCES`                     ``centreline``
 ``coupled``         heave and pitch act on the resistance (:mod:`vpp.solve`)   ``true``
+``crew_fore_aft``   :data:`vpp.solve.variables.CREW_FORE_AFT`                  ``fixed``
 ==================  =========================================================  ===================
 
 The defaults equal the model functions' own keyword defaults (a test checks it), so the default options
@@ -105,6 +106,12 @@ def _sail_awa():
     return AWA_REFERENCES
 
 
+def _crew_fore_aft():
+    from vpp.solve.variables import CREW_FORE_AFT
+
+    return CREW_FORE_AFT
+
+
 def _flag():
     return (True, False)
 
@@ -123,6 +130,7 @@ CHOICES: dict[str, tuple[Callable[[], Iterable], str]] = {
     "windage": (_windage, "vpp.aero.windage.WINDAGE_MODELS"),
     "sail_awa": (_sail_awa, "vpp.aero.forces.AWA_REFERENCES"),
     "coupled": (_flag, "vpp.solve.equilibrium (attitude coupling)"),
+    "crew_fore_aft": (_crew_fore_aft, "vpp.solve.variables.CREW_FORE_AFT"),
 }
 
 #: option -> keyword of :func:`vpp.hydro.forces.hydro_forces`
@@ -156,6 +164,7 @@ class ModelOptions:
     windage: str = "orc2023"
     sail_awa: str = "centreline"
     coupled: bool = True
+    crew_fore_aft: str = "fixed"  # ORC's fixed crew; "free" needs the boat file's hull.stern_run_angle
 
     def __post_init__(self):
         for name, (allowed, _) in CHOICES.items():

@@ -25,12 +25,14 @@ TWS_MS = (3, 4, 5, 6, 7, 8, 10)
 MAE_BAND_PCT, VMG_BAND_KN = 1.0, 0.1
 
 #: tws [m/s] -> (MAE [%], beat VMG error [kn], run VMG error [kn]) reached by the current model.
-#: Targets missed: MAE at 3, 4, 10 m/s; beat at 3, 10; run at 7, 8, 10 (3 m/s: light air, see ACCURACY.md).
-#: Measured with the K&K 2008 residuary default (docs/MODELS.md, "Model selection"); with the earlier
-#: 1998/2008 blend they were 13.73/7.96/4.88/3.76/4.41/4.83/5.56 % MAE.
-REACHED = {3: (14.27, -0.320, -0.233), 4: (8.07, -0.218, -0.119), 5: (4.57, -0.089, -0.106),
-           6: (3.59, -0.021, -0.224), 7: (4.32, 0.032, -0.393), 8: (4.84, 0.209, -0.515),
-           10: (5.59, 0.428, -0.726)}
+#: Targets missed: MAE at 3, 4, 10 m/s; beat at 3, 4, 10; run at 7, 8, 10 (3 m/s: light air, see ACCURACY.md).
+#: Measured with the sails read at the centreline AWA, the crew fixed at the LCB and the K&K 2008 residuary
+#: default (docs/MODELS.md); at the track AWA with the free crew the beat errors were -0.320/-0.218/-0.089/
+#: -0.021/+0.032/+0.209/+0.428 kn, and with the earlier 1998/2008 blend the MAE 13.73/7.96/4.88/3.76/4.41/
+#: 4.83/5.56 %.
+REACHED = {3: (14.10, -0.362, -0.233), 4: (8.07, -0.290, -0.130), 5: (4.54, -0.195, -0.120),
+           6: (3.37, -0.130, -0.239), 7: (4.11, -0.071, -0.405), 8: (4.78, 0.112, -0.520),
+           10: (5.74, 0.355, -0.746)}
 
 
 def winvpp() -> pd.DataFrame:
