@@ -13,10 +13,18 @@ V = 7 * KNOT
 FIELDS = ("resistance", "side_force", "yaw_moment", "heel_moment", "vertical_force", "pitch_moment")
 
 
-def test_components_sum_to_resistance(yd41):
-    f = hydro_forces(yd41, V, 3 * DEG, 20 * DEG, 2 * DEG)
-    assert sum(f.components.values()) == pytest.approx(f.resistance, rel=1e-12)
-    assert all(v >= 0 for v in f.components.values())
+def test_upright_components_from_first_principles(yd41):
+    """Upright with no leeway and no rudder nothing lifts: no side force, no induced or heel drag. The
+    hull's friction is the ITTC-57 line on Sc over 0.7 LWL with no form factor (1 + k = 1); at the speed
+    where Rn = 1e7 exactly, Cf = 0.075 / (7 - 2)^2 = 0.0030 (hand value)."""
+    h, c = yd41.hull, yd41.conditions
+    v = 1e7 * c.nu_water / (0.7 * h.lwl)
+    f = hydro_forces(yd41, v, 0.0, 0.0, 0.0)
+    assert f.components["viscous_hull"] == pytest.approx(0.5 * c.rho_water * v**2 * h.sc * 0.0030, rel=1e-6)
+    for name in ("induced_keel", "induced_rudder", "heel_keel", "heel_residuary"):
+        assert abs(f.components[name]) < 1e-6, name
+    assert abs(f.side_force) < 1e-6
+    assert sum(f.components.values()) == pytest.approx(f.resistance, rel=1e-12)  # and nothing else is added
 
 
 @pytest.mark.parametrize("induced", ["lifting_surface", "dsyhs_te"])
@@ -137,8 +145,10 @@ def test_trim_and_sinkage_change_the_total_resistance(yd41):
         return float(hydro_forces(yd41, 8 * KNOT, 4 * DEG, 20 * DEG, 0.0, **att).resistance)
 
     level = total(trim=0.0, sinkage=0.0)
-    assert total(trim=1.0 * DEG) != pytest.approx(level, rel=1e-3)
-    # sinking deeper displaces more water: more resistance
+    # at 8 kn (Fn 0.38) a bow-down trim costs (Viola et al. 2014's high-Fn sign, test below): at least
+    # 0.5 % of the total for 1 deg (the canoe body alone gains ~2 % per 0.5 deg, benchmarks/trim_coupling.py)
+    assert total(trim=1.0 * DEG) > level * 1.005
+    # sinking 3 cm displaces 0.80 m^3 more water (Aw 26.75 m^2), 13 % of the canoe body: at least 1 % more
     assert total(sinkage=0.03) > level * 1.01
 
 

@@ -155,3 +155,31 @@ def test_trimmed_hull_accepts_casadi_symbols(yd41):
     got = [float(v) for v in f(0.7 * DEG, 0.02)]
     for name, v in zip(("lwl", "volume", "lcb_fpp", "lcf_fpp", "cp", "cm", "aw", "sc"), got):
         assert v == pytest.approx(float(getattr(ref, name)), rel=1e-12), name
+
+
+def test_parallel_sinkage_of_a_box_is_exact():
+    """A 10 x 2 x 0.5 m box (Cm = Cp = 1, Aw 20 m^2, LCB = LCF = 5 m) taking 1 m^3 more sinks 0.05 m and
+    stays a box: V 11 m^3, Tc 0.55 m, Cm = Cp = 1, LCB at 5 m (hand values). Its true wetted area
+    20 + 2(10)(0.55) + 2(2)(0.55) = 33.2 m^2; the sqrt(V) scaling at fixed LWL gives 32 sqrt(1.1) = 33.56."""
+    from types import SimpleNamespace
+
+    box = SimpleNamespace(lwl=10.0, bwl=2.0, tc=0.5, volume=10.0, cm=1.0, cp=1.0, aw=20.0, lcb_fpp=5.0,
+                          lcf_fpp=5.0, sc=32.0)
+    s = hs.parallel_sinkage(box, 1.0)
+    assert (s.sinkage, s.volume, s.tc) == pytest.approx((0.05, 11.0, 0.55), rel=1e-12)
+    assert (s.cm, s.cp, s.lcb_fpp) == pytest.approx((1.0, 1.0, 5.0), rel=1e-12)
+    assert s.sc == pytest.approx(33.2, rel=0.011)
+
+
+def test_parallel_sinkage_fills_the_midship_section_and_moves_the_lcb_to_the_lcf(yd41):
+    """YD-41 with 0.317073 m^3 more (+5 % of 6.5 t): s = 0.317073 / 26.75 = 11.853 mm; midship area
+    0.715 x 3.18 x 0.40 = 0.909480 m^2 + 3.18 s = 0.947174 m^2, Cm' = 0.947174 / (3.18 x 0.411853) =
+    0.723209 (hand values); the LCB moves aft, towards the LCF 0.369 m behind it."""
+    h = yd41.hull
+    s = hs.parallel_sinkage(h, 0.317073)
+    assert s.sinkage == pytest.approx(0.0118532, rel=1e-5)
+    assert s.cm == pytest.approx(0.723209, rel=1e-5)
+    assert 0.0 < s.lcb_fpp - h.lcb_fpp < 0.369 * 0.317073 / 6.05
+    zero = hs.parallel_sinkage(h, 0.0)
+    assert (zero.volume, zero.tc, zero.cm, zero.cp, zero.sc, zero.lcb_fpp) == (h.volume, h.tc, h.cm, h.cp, h.sc,
+                                                                             h.lcb_fpp)

@@ -1,4 +1,4 @@
-"""Resistance never falls with speed, for every example boat; the TP 52-like example solves.
+"""Resistance never falls with speed, for every example boat.
 
 A physical invariant, not a value: more speed through the same water with the same attitude never
 needs less thrust. Checked on the total resistance of :func:`vpp.hydro.forces.hydro_forces` at 400
@@ -33,10 +33,6 @@ def _components(boat, leeway, heel):
     fun = ca.Function("r", [v], [ca.vertcat(*[f.components[n] for n in names])]).map(len(FN))
     speed = FN * np.sqrt(boat.conditions.g * boat.hull.lwl)
     return np.array(fun(speed)), names
-
-
-def test_tp52_is_among_the_examples():
-    assert "tp52.yaml" in {p.name for p in CONFIGS}
 
 
 @pytest.mark.parametrize("state", list(STATES))

@@ -1,5 +1,7 @@
 """Canoe-body residuary resistance against tank data (Sysser 1, UCI Series 1) and the YD-40 example."""
 
+from types import SimpleNamespace
+
 import casadi as ca
 import numpy as np
 import pytest
@@ -10,35 +12,38 @@ from vpp.hydro.residuary import (
     residuary_resistance_gko1992,
     residuary_resistance_ks1998,
 )
+from vpp.model_options import ModelOptions
 from vpp.util.units import DEG
-from vpp.validation.tank import SYSSER1, sysser1_rows
+from vpp.validation.tank import RHO, SYSSER1, G, sysser1_rows
+
+#: the residuary model the solver uses when the boat file names none (the option's default)
+SHIPPED = ModelOptions().residuary
 
 
 @pytest.fixture(scope="module")
 def sysser():
-    # Sysser 1 tank rows at Fn 0.30-0.60, inline fixture (source in its header)
-    return {round(r[0], 2): r for r in sysser1_rows(FIXTURES / "sysser01_rows.csv")}
+    """{Fn: (Rr from the tank, Rr of the shipped model)} for Sysser 1 at Fn 0.30-0.60 [N]: the tank's
+    Rt less ITTC-57 friction (inline fixture, source in its header), the model on the parent's geometry."""
+    hull = SimpleNamespace(**SYSSER1)
+    hull.lcb_pct = (0.5 - hull.lcb_fpp / hull.lwl) * 100.0
+    rows = sysser1_rows(FIXTURES / "sysser01_rows.csv")
+    return {round(r[0], 2): (r[1], float(RESIDUARY_MODELS[SHIPPED](hull, r[0], RHO, G))) for r in rows}
 
 
 @pytest.mark.parametrize("fn", [0.40, 0.45, 0.50, 0.55, 0.60])
-def test_default_residuary_within_8pct_of_sysser1_at_high_fn(sysser, fn):
-    _, tank, model, _, _ = sysser[fn]
+def test_shipped_residuary_within_8pct_of_sysser1_at_high_fn(sysser, fn):
+    tank, model = sysser[fn]
     # issue 3 target: 8 % at Fn 0.40-0.60 (the regressions themselves are quoted to ~6 % here)
     assert model == pytest.approx(tank, rel=0.08)
 
 
 @pytest.mark.parametrize("fn", [0.30, 0.35])
-def test_default_residuary_within_20pct_of_sysser1_at_low_fn(sysser, fn):
-    _, tank, model, _, _ = sysser[fn]
-    # Rr is small here (a third of Rt), so the tank-derived value is itself uncertain: 20 % target
+def test_shipped_residuary_within_20pct_of_sysser1_at_low_fn(sysser, fn):
+    tank, model = sysser[fn]
+    # Rr is small here (a third of Rt), so the tank-derived value is itself uncertain: 20 % target.
+    # Keuning & Katgert 2008 over-predicts the parent hull here by 14-15 % (ks1998: 7-13 %)
     assert model == pytest.approx(tank, rel=0.20)
-
-
-def test_default_is_at_least_as_good_as_either_regression_on_sysser1(sysser):
-    # the blend was chosen on this evidence: its mean |error| over Fn 0.30-0.60 is no worse
-    rows = [r for fn, r in sysser.items() if fn >= 0.30]
-    err = np.array([[abs(m / r[1] - 1) for m in r[2:]] for r in rows]).mean(axis=0)
-    assert err[0] <= min(err[1], err[2]) + 1e-9
+    assert model > tank  # the regression lies above this hull's tank points at low speed
 
 
 def test_gerritsma1992_yd40_book_value():

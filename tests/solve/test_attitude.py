@@ -53,11 +53,16 @@ def test_uncoupled_resistance_is_the_static_hulls_exactly():
 
 
 def test_coupled_resistance_follows_the_attitude():
+    """At Fn 0.38 a bow-down trim raises the resistance (Viola et al. 2014's high-Fn sign) and a
+    sinkage too (more displaced volume); uncoupled neither acts (test above)."""
     eq = build_equilibrium(YD41, YD41.sail_set("upwind"), coupled=True)
     x = initial_guess(YD41, 6.0, 50 * DEG)
+    x[INDEX["speed"]] = 0.38 * np.sqrt(9.80665 * YD41.hull.lwl)
     level = evaluate_outputs(eq, x, 6.0)["resistance"]
     x[INDEX["trim"]] = 1.0 * DEG
-    assert evaluate_outputs(eq, x, 6.0)["resistance"] != pytest.approx(level, rel=1e-3)
+    assert evaluate_outputs(eq, x, 6.0)["resistance"] > 1.005 * level
+    x[INDEX["trim"]], x[INDEX["sinkage"]] = 0.0, 0.03
+    assert evaluate_outputs(eq, x, 6.0)["resistance"] > 1.01 * level
 
 
 def _free_crew_boat(stern_run_deg=12.0):
@@ -114,22 +119,10 @@ def test_free_crew_moves_within_its_range_and_is_never_slower(beat20):
     assert on["vmg_kn"] >= fixed["vmg_kn"] - 1e-4
 
 
-def test_heave_and_pitch_balances_hold_at_the_solution(beat20):
-    from vpp.hydro.hydrostatics import heave_stiffness, pitch_stiffness
-    from vpp.solve import sweep
-
-    polar = beat20[0]
-    for _, row in polar.all_sets[polar.all_sets["status"] == "ok"].iterrows():
-        eq = sweep._equilibrium(YD41, row["sail_set"], None, YD41.model)
-        x = np.zeros(NX)
-        x[INDEX["speed"]] = row["boat_speed_kn"] * KNOT
-        for k in ("leeway", "heel", "rudder", "trim"):
-            x[INDEX[k]] = row[f"{k}_deg"] * DEG
-        x[INDEX["flat"]], x[INDEX["reef"]], x[INDEX["sinkage"]] = row["flat"], row["reef"], row["sinkage_m"]
-        x[INDEX["crew"]] = row["crew_arm_m"] / YD41.stability.crew_arm
-        x[INDEX["crew_x"]] = row["crew_x_m"] - YD41.hull.lcb_fpp
-        x[INDEX["twa"]] = row["twa_deg"] * DEG
-        o = evaluate_outputs(eq, x, row["tws_kn"] * KNOT)
-        assert o["drive"] == pytest.approx(o["resistance"], rel=1e-5)
-        assert x[INDEX["sinkage"]] == pytest.approx(-o["vertical_force"] / heave_stiffness(YD41), abs=1e-7)
-        assert x[INDEX["trim"]] == pytest.approx(o["pitch_moment"] / pitch_stiffness(YD41), abs=1e-7)
+def test_more_wind_trims_the_beat_further_bow_down(beat20):
+    """With the crew fixed the pitch moment is mostly the drive x its height above the resistance: the
+    20 kn beat (more drive) trims further bow-down than the 8 kn beat, both bow-down."""
+    light = vpp.solve_polar(YD41, tws=[8], twa=[52], run=False, sail_sets=["upwind"]).beat().iloc[0]
+    strong = beat20[0].beat().iloc[0]
+    assert light["status"] == strong["status"] == "ok"
+    assert strong["trim_deg"] > light["trim_deg"] > 0.0

@@ -219,10 +219,9 @@ def parallel_sinkage(hull, added_volume: float) -> SunkHull:
     """
     s = added_volume / hull.aw
     v_new = hull.volume + hull.aw * s
-    ax = hull.cm * hull.bwl * hull.tc
-    ax_new = ax + hull.bwl * s
-    return SunkHull(sinkage=s, volume=v_new, tc=hull.tc + s, cm=ax_new / (hull.bwl * (hull.tc + s)),
-                    cp=v_new / (ax_new * hull.lwl), sc=hull.sc * math.sqrt(v_new / hull.volume),
+    r_vol, r_ax = v_new / hull.volume, (hull.cm * hull.tc + s) / (hull.cm * hull.tc)  # midship area / BWL
+    return SunkHull(sinkage=s, volume=v_new, tc=hull.tc + s, cm=hull.cm * r_ax / ((hull.tc + s) / hull.tc),
+                    cp=hull.cp * r_vol / r_ax, sc=hull.sc * math.sqrt(r_vol),
                     lcb_fpp=hull.lcb_fpp + hull.aw * s * (hull.lcf_fpp - hull.lcb_fpp) / v_new)
 
 
