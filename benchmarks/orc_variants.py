@@ -61,6 +61,18 @@ def _no_patch():
     return lambda: None
 
 
+def _free_crew_estimated_run():
+    """The crew free within its estimated range with the estimated 10 deg stern run (the model before
+    the crew was fixed; an ORC import gives no stern run, so ``crew_fore_aft=free`` alone is refused)."""
+    def apply():
+        import vpp.solve.equilibrium as eqm
+
+        real = eqm.crew_placed
+        eqm.crew_placed = lambda boat, _option: boat
+        return lambda: setattr(eqm, "crew_placed", real)
+    return apply
+
+
 #: variant name -> (model-option changes, function that patches what no option reaches, returning its undo)
 VARIANTS = {
     "new": ({}, _no_patch),
@@ -69,6 +81,8 @@ VARIANTS = {
     "te": ({"induced": "dsyhs_te"}, _no_patch),
     "hull_lift_025": ({}, _hull_lift_x(0.25)),
     "hull_lift_040": ({}, _hull_lift_x(0.40)),
+    "uncoupled": ({"coupled": False}, _no_patch),
+    "free_crew": ({}, _free_crew_estimated_run()),
 }
 
 

@@ -27,6 +27,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import yaml
 
 import vpp
@@ -71,6 +72,16 @@ def trim_effects(boat):
             for name, tt in (("fraction", t), ("hull", fixed)):
                 out[(fn, th, name)] = 100.0 * (canoe_resistance(boat, fn, tt) / r0 - 1.0)
     return out
+
+
+def crossover_fn(boat, lo=0.12, hi=0.45, step=0.005):
+    """Lowest Fn in [lo, hi] (to ``step``) above which a bow-down trim raises the canoe body's resistance
+    (the model's bookkeeping), or NaN if it never does."""
+    t = trimmed_hull(boat, TRIM_DEG * DEG, 0.0)
+    for fn in np.arange(lo, hi + 1e-9, step):
+        if canoe_resistance(boat, float(fn), t) > canoe_resistance(boat, float(fn)):
+            return float(fn)
+    return math.nan
 
 
 def variants(path: Path):
@@ -133,12 +144,15 @@ def report(paths):
              "(% against the static hull)", "",
              "| boat | Fn | bow-down, LCF at its fraction (model) | bow-down, LCF fixed in the hull | bow-up, "
              "fraction | bow-up, fixed |", "|---|---|---|---|---|---|"]
+    crossings = []
     for p in paths:
         boat = vpp.load_boat(p)
         e = trim_effects(boat)
+        crossings.append(f"{boat.name} Fn {crossover_fn(boat):.3f}")
         for fn in FN:
             lines.append(f"| {boat.name} | {fn:.2f} | " + " | ".join(
                 f"{e[(fn, th, k)]:+.2f} %" for th in (TRIM_DEG, -TRIM_DEG) for k in ("fraction", "hull")) + " |")
+    lines += ["", "Bow-down raises the canoe body's resistance (the model) from: " + ", ".join(crossings) + "."]
     lines += ["", "### Polars (calm, each file's default grid; grid points: boat speed, beat and run: VMG)", "",
               "| boat | fixed vs free crew (10 deg run): max / median abs. change | free crew at aft / fwd bound / "
               "between (of converged) | coupled vs uncoupled: min / max / mean | 24 kn 135 deg coupled vs "

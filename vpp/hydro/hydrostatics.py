@@ -290,7 +290,10 @@ def trimmed_hull(boat, trim, sinkage) -> TrimmedHull:
       (:func:`waterline_end_shift`, k from :func:`end_profile_runs`), L' = x_a - x_f;
     * volume  V' = V + Aw s  (at equilibrium s = -F_z/(rho g Aw), so V' is the volume at W - F_z);
     * centre of buoyancy  x_B' = x_B + (Aw s (x_F - x_B) - I_L theta) / V';
-    * LCF at the same fraction of the waterline, Aw' = Aw L'/L;
+    * the waterplane stretched with its waterline: Aw' = Aw L'/L and the LCF at the same fraction of
+      L' (the centroid of a stretched waterplane). Holding the LCF fixed in the hull instead, while the
+      area still changes at the ends, removes or reverses the rise of the resistance with a bow-down
+      trim at Fn 0.38-0.45 that [VEA] measured (docs/MODELS.md, "Attitude");
     * draft T' = T + s, midship area Ax' = Ax + BWL s, Cm' = Ax'/(BWL T'), Cp' = V'/(Ax' L');
     * wetted area Sc' = Sc sqrt(V' L' / (V L)) [GKO].
 
