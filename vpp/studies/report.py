@@ -47,7 +47,9 @@ def particulars(result: LoadResult) -> list[tuple[str, str]]:
     rm30 = boat.hull.displacement * g * float(np.interp(math.radians(30), boat.stability.heel, boat.stability.gz))
     rows.append(("righting moment at 30 deg (boat)", f"{rm30:.0f} N m"))
     rows.append(("crew", f"{boat.stability.crew_mass:.0f} kg at {boat.stability.crew_arm:.2f} m"))
-    if boat.stability.crew_x_range is not None:
+    if boat.model.crew_fore_aft == "fixed" or boat.stability.crew_x_range is None:
+        rows.append(("crew fore-aft", f"at the LCB, {h.lcb_fpp:.2f} m aft of FP (model.crew_fore_aft = fixed)"))
+    else:
         fwd, aft = boat.stability.crew_x_range
         rows.append(("crew fore-aft range", f"{fwd:.2f} to {aft:.2f} m aft of FP (LCB {h.lcb_fpp:.2f} m)"))
     rows.append(("estimates", f"{len(result.carried)} given as estimates in the boat file, "
