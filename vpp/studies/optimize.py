@@ -340,7 +340,8 @@ class _Evaluator:
         if key not in self.cache:
             s = sensitivity(_design_data(self.study, self.paths, values), self.paths, self.grid["tws"],
                             self.grid["twa"], sail_sets=self.study.spec.sail_sets, jobs=self.jobs,
-                            beat=self.grid["beat"], run=self.grid["run"])
+                            beat=self.grid["beat"], run=self.grid["run"], linked=False)
+            # linked=False: a design variable is the boat-file number alone, as _design_data sets it
             if s.polar.n_failed:
                 bad = s.polar.table[s.polar.table["status"] != "ok"].iloc[0]
                 raise InputError(f"optimize: at {_fmt(self.paths, values)} the {bad['point']} point at TWS "

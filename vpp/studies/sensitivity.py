@@ -137,13 +137,13 @@ def parameter(data: dict, path: str) -> Parameter:
     return Parameter(path, tokens, float(v))
 
 
-def perturbed_boat(data: dict, par: Parameter, factor: float) -> Boat:
-    """The boat with ``par`` at ``factor`` times its nominal value and the numbers it moves with it
-    (:data:`LINKS`), loaded as ``vpp polar`` loads a file (schema, checks, estimates)."""
+def perturbed_boat(data: dict, par: Parameter, factor: float, linked: bool = True) -> Boat:
+    """The boat with ``par`` at ``factor`` times its nominal value and (``linked``) the numbers it moves
+    with it (:data:`LINKS`), loaded as ``vpp polar`` loads a file (schema, checks, estimates)."""
     from vpp.config.load import boat_from_dict
 
     new = par.apply(data, par.value * factor)
-    link = LINKS.get(par.path)
+    link = LINKS.get(par.path) if linked else None
     try:
         if link is not None:
             link[0](data, new, factor)
@@ -588,7 +588,7 @@ def parse_per(text: str) -> float:
 def sensitivity(boat, params: Sequence[str], tws: Sequence[float] | None = None, twa: Sequence[float] | None = None,
                 *, per: float = 0.01, step: float = STEP, sail_sets: Sequence[str] | None = None, jobs: int = 1,
                 beat: bool = True, run: bool = True, scheme: str = "central", polar=None,
-                progress=None) -> Sensitivity:
+                progress=None, linked: bool = True) -> Sensitivity:
     """Sensitivities of the polar of ``boat`` (a boat-file path or mapping) to the boat-file numbers
     at the dotted ``params`` (``rig.P``, ``keel.span``, ``stability.gz.arm``: a list is scaled).
 
@@ -596,7 +596,9 @@ def sensitivity(boat, params: Sequence[str], tws: Sequence[float] | None = None,
     boat file's model options). ``per``: the relative change of the ``*_per`` columns (0.01: 1 %).
     ``scheme``: the difference in the parameter (:data:`SCHEMES`; "forward" halves the graph builds).
     ``polar``: an already solved polar of this boat on that grid (then nothing is solved).
-    ``progress(done, total)`` is called per parameter.
+    ``progress(done, total)`` is called per parameter. ``linked``: a parameter moves what a designer
+    means with it (:data:`LINKS`: the displacement its volume and form, a rig dimension the sail areas
+    it sets); False: the boat-file number alone.
     """
     from vpp.config.load import boat_from_dict
     from vpp.solve import solve_polar
@@ -616,7 +618,8 @@ def sensitivity(boat, params: Sequence[str], tws: Sequence[float] | None = None,
     pert = []
     for i, par in enumerate(pars):
         signs = SCHEMES[scheme]
-        boats = tuple(crew_placed(perturbed_boat(data, par, 1 + s * step), model.crew_fore_aft) for s in signs)
+        boats = tuple(crew_placed(perturbed_boat(data, par, 1 + s * step, linked), model.crew_fore_aft)
+                      for s in signs)
         pert.append(_Perturbed(par, boats, signs, model))
         if progress:
             progress(i + 1, len(pars))
@@ -628,5 +631,5 @@ def sensitivity(boat, params: Sequence[str], tws: Sequence[float] | None = None,
             "residual_functions_built": sum(len(p.functions) for p in pert), "waves": "calm water",
             "warnings": ([f"{source}: the boat file's waves block is ignored (sensitivities are in calm water)"]
                          if base.sea is not None else []),
-            "linked": [n for n in (linked_note(p.path) for p in pars) if n]}
+            "linked": [n for n in (linked_note(p.path) for p in pars) if n] if linked else []}
     return Sensitivity(polar, points, summary, pars, per, meta)
