@@ -42,6 +42,7 @@ def test_every_certificate_imports_and_every_point_solves(points):
     assert (points["status"] == "ok").all(), points[points["status"] != "ok"][["index", "tws_kn", "point", "status"]]
 
 
+# met again with the sails read at the centreline AWA (4.05 % with the crew fixed at the track AWA)
 def test_median_absolute_speed_error_within_4_percent(points):
     g = points[points["point"] == "grid"]
     assert g["err_pct"].abs().median() <= 4.0
@@ -49,9 +50,10 @@ def test_median_absolute_speed_error_within_4_percent(points):
 
 #: mean speed bias [%] over these boats' grid points reached by the current model (target |bias| <= 2 %,
 #: missed: light air slow); a two-sided band, so a regression or an unrecorded improvement fails
-#: (-3.20 with the crew fixed at the LCB and the sails read at the centreline AWA; -2.31 with the free crew and
-#: the centreline AWA, docs/MODELS.md "Apparent wind angle of the sail
-#: tables"; -2.94 at the track AWA with the K&K 2008 residuary default; -3.33 with the earlier blend)
+#: (-3.20 with the crew fixed at the LCB, the attitude coupled and the sails read at the centreline AWA, the
+#: defaults, docs/MODELS.md "Apparent wind angle of the sail tables"; -3.79 with the same crew at the track
+#: AWA; -2.94 with the crew free over its estimated range at the track AWA, -2.45 uncoupled; -3.33 with the
+#: earlier residuary blend)
 BIAS_REACHED_PCT, BIAS_BAND_PCT = -3.20, 0.5
 
 

@@ -219,10 +219,9 @@ def parallel_sinkage(hull, added_volume: float) -> SunkHull:
     """
     s = added_volume / hull.aw
     v_new = hull.volume + hull.aw * s
-    ax = hull.cm * hull.bwl * hull.tc
-    ax_new = ax + hull.bwl * s
-    return SunkHull(sinkage=s, volume=v_new, tc=hull.tc + s, cm=ax_new / (hull.bwl * (hull.tc + s)),
-                    cp=v_new / (ax_new * hull.lwl), sc=hull.sc * math.sqrt(v_new / hull.volume),
+    r_vol, r_ax = v_new / hull.volume, (hull.cm * hull.tc + s) / (hull.cm * hull.tc)  # midship area / BWL
+    return SunkHull(sinkage=s, volume=v_new, tc=hull.tc + s, cm=hull.cm * r_ax / ((hull.tc + s) / hull.tc),
+                    cp=hull.cp * r_vol / r_ax, sc=hull.sc * math.sqrt(r_vol),
                     lcb_fpp=hull.lcb_fpp + hull.aw * s * (hull.lcf_fpp - hull.lcb_fpp) / v_new)
 
 
@@ -291,7 +290,10 @@ def trimmed_hull(boat, trim, sinkage) -> TrimmedHull:
       (:func:`waterline_end_shift`, k from :func:`end_profile_runs`), L' = x_a - x_f;
     * volume  V' = V + Aw s  (at equilibrium s = -F_z/(rho g Aw), so V' is the volume at W - F_z);
     * centre of buoyancy  x_B' = x_B + (Aw s (x_F - x_B) - I_L theta) / V';
-    * LCF at the same fraction of the waterline, Aw' = Aw L'/L;
+    * the waterplane stretched with its waterline: Aw' = Aw L'/L and the LCF at the same fraction of
+      L' (the centroid of a stretched waterplane). Holding the LCF fixed in the hull instead, while the
+      area still changes at the ends, removes or reverses the rise of the resistance with a bow-down
+      trim at Fn 0.38-0.45 that [VEA] measured (docs/MODELS.md, "Attitude");
     * draft T' = T + s, midship area Ax' = Ax + BWL s, Cm' = Ax'/(BWL T'), Cp' = V'/(Ax' L');
     * wetted area Sc' = Sc sqrt(V' L' / (V L)) [GKO].
 
