@@ -105,7 +105,8 @@ def test_cli_bad_scheduler_is_one_line():
 def test_course_objective_descends_on_its_own_gradient():
     # the windward/leeward allowance over keel.span: SLSQP's accepted steps never raise it, and the
     # reported objective is the course allowance of the optimum's polar
-    doc = {"boat": YD41, "variables": {"keel.span": {"min": 1.7, "max": 2.1}},
+    # keel.span is varied alone (hull.tc 0.40 m + span within the 2.30 m draft)
+    doc = {"boat": YD41, "variables": {"keel.span": {"min": 1.5, "max": 1.9}},
            "objective": {"course": "windward-leeward", "tws": [10]}, "twa": [90], "sail_sets": ["upwind"],
            "solver": {"max_iter": 3}}
     r = optimize(study_from_dict(doc))
