@@ -191,6 +191,40 @@ def trim_moment(boat, couple, vertical_forces=(), crew_offset=0.0, vertical_mome
     return m - boat.stability.crew_mass * boat.conditions.g * crew_offset
 
 
+@dataclass(frozen=True)
+class SunkHull:
+    """Canoe-body particulars after a parallel sinkage (floats, SI; the others are unchanged)."""
+
+    sinkage: float  #: parallel sinkage [m]
+    volume: float  #: canoe-body volume [m^3]
+    tc: float  #: canoe-body draft [m]
+    cm: float  #: midship-section coefficient [-]
+    cp: float  #: prismatic coefficient [-]
+    sc: float  #: upright canoe-body wetted area [m^2]
+    lcb_fpp: float  #: LCB aft of the forward perpendicular [m]
+
+
+def parallel_sinkage(hull, added_volume: float) -> SunkHull:
+    r"""The canoe body carrying ``added_volume`` [m^3] more (a heavier boat), by linear hydrostatics [LE]:
+    a parallel sinkage :math:`s = \Delta V/A_w`, wall-sided at the waterline, so that
+
+    * :math:`V' = V + A_w s`, :math:`T_c' = T_c + s`, midship area :math:`A_x' = A_x + B_{WL} s`;
+    * :math:`C_m' = A_x'/(B_{WL} T_c')`, :math:`C_p' = V'/(A_x' L_{WL})`;
+    * the added layer's centre is the LCF: :math:`x_B' = x_B + A_w s (x_F - x_B)/V'`;
+    * wetted area :math:`S_c' = S_c \sqrt{V'/V}` at the same LWL [GKO] (:func:`trimmed_hull`'s scaling).
+
+    LWL, BWL, Aw and the LCF are held: the waterline's ends are not moved along the bow and stern
+    profiles (that would rest on their estimated runs). The same relations as :func:`trimmed_hull` at
+    zero trim with the ends held; ``added_volume`` 0 returns the particulars exactly.
+    """
+    s = added_volume / hull.aw
+    v_new = hull.volume + hull.aw * s
+    r_vol, r_ax = v_new / hull.volume, (hull.cm * hull.tc + s) / (hull.cm * hull.tc)  # midship area / BWL
+    return SunkHull(sinkage=s, volume=v_new, tc=hull.tc + s, cm=hull.cm * r_ax / ((hull.tc + s) / hull.tc),
+                    cp=hull.cp * r_vol / r_ax, sc=hull.sc * math.sqrt(r_vol),
+                    lcb_fpp=hull.lcb_fpp + hull.aw * s * (hull.lcf_fpp - hull.lcb_fpp) / v_new)
+
+
 #: Share of the overhang LOA - LWL ahead of the forward perpendicular [-] (the rest is the stern's).
 #: A local estimate: modern bows are near plumb, sterns carry the longer overhang.
 BOW_OVERHANG_SHARE = 0.3
@@ -205,11 +239,12 @@ def end_profile_runs(hull) -> tuple[float, float]:
     """Horizontal run of the bow and stern profiles per metre of immersion at the waterline ends [-].
 
     Bow: the stem taken straight from the end of the waterline to the sheer at the end of LOA
-    (``BOW_OVERHANG_SHARE`` of LOA - LWL over ``freeboard_fwd``). Stern: 1/tan(``STERN_RUN_ANGLE``).
-    Both are estimates, not measured profiles.
+    (``BOW_OVERHANG_SHARE`` of LOA - LWL over ``freeboard_fwd``), an estimate. Stern: 1/tan of the
+    boat file's ``hull.stern_run``, or of the estimate ``STERN_RUN_ANGLE`` where it gives none.
     """
     over = max(hull.loa - hull.lwl, 0.0)
-    return BOW_OVERHANG_SHARE * over / hull.freeboard_fwd, 1.0 / math.tan(STERN_RUN_ANGLE)
+    run = STERN_RUN_ANGLE if hull.stern_run is None else hull.stern_run
+    return BOW_OVERHANG_SHARE * over / hull.freeboard_fwd, 1.0 / math.tan(run)
 
 
 def overhangs(hull) -> tuple[float, float]:
@@ -255,7 +290,10 @@ def trimmed_hull(boat, trim, sinkage) -> TrimmedHull:
       (:func:`waterline_end_shift`, k from :func:`end_profile_runs`), L' = x_a - x_f;
     * volume  V' = V + Aw s  (at equilibrium s = -F_z/(rho g Aw), so V' is the volume at W - F_z);
     * centre of buoyancy  x_B' = x_B + (Aw s (x_F - x_B) - I_L theta) / V';
-    * LCF at the same fraction of the waterline, Aw' = Aw L'/L;
+    * the waterplane stretched with its waterline: Aw' = Aw L'/L and the LCF at the same fraction of
+      L' (the centroid of a stretched waterplane). Holding the LCF fixed in the hull instead, while the
+      area still changes at the ends, removes or reverses the rise of the resistance with a bow-down
+      trim at Fn 0.38-0.45 that [VEA] measured (docs/MODELS.md, "Attitude");
     * draft T' = T + s, midship area Ax' = Ax + BWL s, Cm' = Ax'/(BWL T'), Cp' = V'/(Ax' L');
     * wetted area Sc' = Sc sqrt(V' L' / (V L)) [GKO].
 
