@@ -28,22 +28,31 @@ def one_line(text: str, limit: int = MAX_LINE) -> str:
     return text
 
 
-def read_input_file(path, what: str) -> tuple[bytes, str]:
+#: largest user input file read [bytes] (a boat file is ~4 kB, a certificate array of 300 boats ~1 MB)
+MAX_INPUT_BYTES = 1_000_000
+
+
+def read_input_file(path, what: str, limit: int = MAX_INPUT_BYTES) -> tuple[bytes, str]:
     """Read a user's input file as (raw bytes, UTF-8 text); every failure is one InputError line.
 
-    ``what`` names the kind of file in the message ("boat file", "certificate file").
+    ``what`` names the kind of file in the message ("boat file", "certificate file"). At most
+    ``limit`` bytes are read from any kind of file (a regular file, ``/dev/zero``, a FIFO, a
+    terminal): one byte more is refused, so an endless stream never fills the memory.
     """
     from pathlib import Path
 
     p = Path(path)
     try:
-        raw = p.read_bytes()
+        with open(p, "rb") as fh:
+            raw = fh.read(limit + 1)
     except FileNotFoundError:
         raise InputError(f"file not found: {p}", source=str(p)) from None
     except IsADirectoryError:
         raise InputError(f"is a directory, not a {what}: {p}", source=str(p)) from None
     except OSError as e:
-        raise InputError(f"cannot read {p}: {e.strerror}", source=str(p)) from None
+        raise InputError(f"cannot read {p}: {e.strerror or e}", source=str(p)) from None
+    if len(raw) > limit:
+        raise InputError(f"the {what} is larger than {limit:,} bytes, the limit of input files", source=str(p))
     try:
         return raw, raw.decode("utf-8")
     except UnicodeDecodeError as e:

@@ -22,18 +22,11 @@ def _hms(seconds: float) -> str:
 
 
 def _load_course(path: str):
-    import yaml
-
-    from vpp.errors import read_input_file
+    """A course file, through the same YAML 1.2 reader and limits as every user file."""
+    from vpp.config.load import read_yaml
     from vpp.studies.allowances import course_from_dict
 
-    _, text = read_input_file(Path(path), "course file")
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        raise InputError(f"YAML syntax error{where}", source=path) from None
+    data, _ = read_yaml(path, "course file")
     try:
         return course_from_dict(data, source=path)
     except ValueError as e:

@@ -7,6 +7,9 @@ import click
 from vpp.cli.support import check_output_file, reporting_errors
 from vpp.errors import InputError
 
+#: the multi-import's table of what was estimated for each boat, in the output folder
+SUMMARY_NAME = "import_summary.csv"
+
 
 @click.command("import-orc")
 @click.argument("cert_file", type=click.Path(dir_okay=False))
@@ -18,9 +21,11 @@ from vpp.errors import InputError
                                            "(with -o DIR/).")
 @click.option("-o", "--out", "out_path", required=True, type=click.Path(),
               help="Boat file to write (YAML), or a folder (ending in / or existing) for many records.")
+@click.option("--force", is_flag=True, help="With -o DIR/: replace boat files (and import_summary.csv) already "
+                                           "in DIR. Without it an existing file there is an error.")
 @click.option("--quiet", is_flag=True, help="No progress output.")
 @reporting_errors
-def import_orc(cert_file, sailnumber, boat_name, all_records, type_regex, out_path, quiet):
+def import_orc(cert_file, sailnumber, boat_name, all_records, type_regex, out_path, force, quiet):
     """Turn ORC certificate records in CERT_FILE into boat files.
 
     Sizes, sail areas, crew weight and wetted surface come from the certificate; everything else is
@@ -37,7 +42,7 @@ def import_orc(cert_file, sailnumber, boat_name, all_records, type_regex, out_pa
     many = all_records or type_regex is not None or out_path.endswith(("/", "\\")) or out.is_dir()
     records = read_certificates(cert_file)
     if many:
-        return _import_many(records, cert_file, out, sailnumber, type_regex, all_records, quiet)
+        return _import_many(records, cert_file, out, sailnumber, type_regex, all_records, quiet, force)
     _import_one(records, cert_file, out_path, sailnumber, boat_name)
 
 
@@ -55,11 +60,11 @@ def _import_one(records, cert_file, out_path, sailnumber, boat_name):
         click.echo(f"warning: {w}", err=True)
 
 
-def _import_many(records, cert_file, out, sailnumber, type_regex, all_records, quiet):
+def _import_many(records, cert_file, out, sailnumber, type_regex, all_records, quiet, force=False):
     import pandas as pd
 
     from vpp.io.atomic import atomic_write_text
-    from vpp.io.orc_import import filter_records, import_many
+    from vpp.io.orc_import import filter_records, import_many, record_file_names
     from vpp.util.progress import progress_callback
 
     if not (all_records or type_regex or sailnumber):
@@ -67,6 +72,10 @@ def _import_many(records, cert_file, out, sailnumber, type_regex, all_records, q
     chosen = filter_records(records, type_regex=type_regex, sailnumber_regex=sailnumber)
     if not chosen:
         raise InputError(f"no certificate in {cert_file} matches --type {type_regex!r} --sailnumber {sailnumber!r}")
+    existing = [n for n in [*record_file_names(chosen), SUMMARY_NAME] if (out / n).exists()]
+    if existing and not force:
+        raise InputError(f"-o {out}: {len(existing)} of the files to write exist already ({existing[0]}"
+                         f"{', ...' if len(existing) > 1 else ''}); use --force to replace them, or another folder")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:
@@ -74,7 +83,7 @@ def _import_many(records, cert_file, out, sailnumber, type_regex, all_records, q
     rows, errors = import_many(chosen, out, source=str(cert_file),
                                progress=progress_callback(quiet, "importing", "certificates"))
     table = pd.DataFrame(rows)
-    summary = atomic_write_text(out / "import_summary.csv", table.to_csv(index=False, float_format="%.4g"))
+    summary = atomic_write_text(out / SUMMARY_NAME, table.to_csv(index=False, float_format="%.4g"))
     click.echo(f"wrote {len(rows)} boat files to {out} ({len(errors)} failed) and {summary}")
     if len(table):
         warned = int((table["dsyhs_warnings"] > 0).sum())

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import click
 
+from vpp.cli.options import FINITE
 from vpp.cli.support import reporting_errors
 from vpp.errors import InputError
 
@@ -34,14 +35,14 @@ def _check_options(**values):
 
 @click.command()
 @click.argument("boat_file", type=click.Path(dir_okay=False))
-@click.option("--speed", required=True, type=float, help="Boat speed [kn].")
-@click.option("--heel", required=True, type=float, help="Heel [deg].")
-@click.option("--leeway", required=True, type=float, help="Leeway [deg].")
-@click.option("--rudder", default=0.0, show_default=True, type=float, help="Rudder angle [deg].")
-@click.option("--trim", default=0.0, show_default=True, type=float, help="Bow-down trim [deg].")
-@click.option("--sinkage", default=0.0, show_default=True, type=float, help="Sinkage at the LCF, + down [m].")
-@click.option("--crew-arm", "crew_arm", default=None, type=float, help="Crew arm to windward [m] (default: the maximum).")
-@click.option("--crew-x", "crew_x", default=None, type=float, help="Crew centre aft of the FP [m] (default: the LCB).")
+@click.option("--speed", required=True, type=FINITE, help="Boat speed [kn].")
+@click.option("--heel", required=True, type=FINITE, help="Heel [deg].")
+@click.option("--leeway", required=True, type=FINITE, help="Leeway [deg].")
+@click.option("--rudder", default=0.0, show_default=True, type=FINITE, help="Rudder angle [deg].")
+@click.option("--trim", default=0.0, show_default=True, type=FINITE, help="Bow-down trim [deg].")
+@click.option("--sinkage", default=0.0, show_default=True, type=FINITE, help="Sinkage at the LCF, + down [m].")
+@click.option("--crew-arm", "crew_arm", default=None, type=FINITE, help="Crew arm to windward [m] (default: the maximum).")
+@click.option("--crew-x", "crew_x", default=None, type=FINITE, help="Crew centre aft of the FP [m] (default: the LCB).")
 @reporting_errors
 def hydro(boat_file, speed, heel, leeway, rudder, trim, sinkage, crew_arm, crew_x):
     """Hydrodynamic force and moment breakdown of BOAT_FILE at one attitude (the canoe body's
@@ -62,13 +63,13 @@ def hydro(boat_file, speed, heel, leeway, rudder, trim, sinkage, crew_arm, crew_
 
 @click.command()
 @click.argument("boat_file", type=click.Path(dir_okay=False))
-@click.option("--tws", required=True, type=float, help="True wind speed at the reference height [kn].")
-@click.option("--twa", required=True, type=float, help="True wind angle [deg].")
-@click.option("--speed", required=True, type=float, help="Boat speed [kn].")
-@click.option("--heel", required=True, type=float, help="Heel [deg].")
-@click.option("--leeway", default=0.0, show_default=True, type=float, help="Leeway [deg].")
-@click.option("--flat", default=1.0, show_default=True, type=float, help="ORC flat (1 = full power).")
-@click.option("--reef", default=1.0, show_default=True, type=float, help="ORC reef (1 = full hoist).")
+@click.option("--tws", required=True, type=FINITE, help="True wind speed at the reference height [kn].")
+@click.option("--twa", required=True, type=FINITE, help="True wind angle [deg].")
+@click.option("--speed", required=True, type=FINITE, help="Boat speed [kn].")
+@click.option("--heel", required=True, type=FINITE, help="Heel [deg].")
+@click.option("--leeway", default=0.0, show_default=True, type=FINITE, help="Leeway [deg].")
+@click.option("--flat", default=1.0, show_default=True, type=FINITE, help="ORC flat (1 = full power).")
+@click.option("--reef", default=1.0, show_default=True, type=FINITE, help="ORC reef (1 = full hoist).")
 @click.option("--sail-set", "sail_set", default=None, help="Sail set name (default: the first).")
 @reporting_errors
 def aero(boat_file, tws, twa, speed, heel, leeway, flat, reef, sail_set):

@@ -11,6 +11,29 @@ import click
 from vpp.errors import InputError
 from vpp.model_options import CHOICES
 
+
+class FiniteFloat(click.ParamType):
+    """A number option that must be finite: ``nan``, ``inf`` and ``1e999`` are usage errors (one line,
+    exit code 2) naming the option, never a value that slips past a range check."""
+
+    name = "number"
+
+    def convert(self, value, param, ctx):
+        if isinstance(value, float | int) and not isinstance(value, bool):
+            x = float(value)
+        else:
+            try:
+                x = float(str(value).strip())
+            except ValueError:
+                self.fail(f"{value!r} is not a number", param, ctx)
+        if not math.isfinite(x):
+            self.fail(f"{value!r} is not a finite number", param, ctx)
+        return x
+
+
+#: the type of every number option of the command line
+FINITE = FiniteFloat()
+
 #: most values one --tws or --twa may expand to (a range is counted before it is built)
 MAX_AXIS_VALUES = 10_000
 
@@ -95,19 +118,19 @@ SPECTRUM_NAMES = ("pierson-moskowitz", "bretschneider", "ittc", "ittc-1", "jonsw
 def waves_options(fn):
     """Add --hs/--tp/--tz/--t1/--spectrum/--gamma/--wave-dir/--spreading/--wave-model/--wind-sea/--fetch/--calm."""
     opts = [
-        click.option("--hs", type=float, default=None, help="Significant wave height [m] (overrides the boat file)."),
-        click.option("--tp", type=float, default=None, help="Peak period [s]."),
-        click.option("--tz", type=float, default=None, help="Zero-crossing period [s] (instead of --tp)."),
-        click.option("--t1", type=float, default=None, help="Mean period [s] (instead of --tp)."),
+        click.option("--hs", type=FINITE, default=None, help="Significant wave height [m] (overrides the boat file)."),
+        click.option("--tp", type=FINITE, default=None, help="Peak period [s]."),
+        click.option("--tz", type=FINITE, default=None, help="Zero-crossing period [s] (instead of --tp)."),
+        click.option("--t1", type=FINITE, default=None, help="Mean period [s] (instead of --tp)."),
         click.option("--spectrum", type=click.Choice(SPECTRUM_NAMES), default="jonswap", show_default=True),
-        click.option("--gamma", type=float, default=3.3, show_default=True, help="JONSWAP peak enhancement."),
-        click.option("--wave-dir", type=float, default=0.0, show_default=True,
+        click.option("--gamma", type=FINITE, default=3.3, show_default=True, help="JONSWAP peak enhancement."),
+        click.option("--wave-dir", type=FINITE, default=0.0, show_default=True,
                      help="Wave source relative to the true wind [deg] (0 = waves from the wind)."),
         click.option("--spreading", type=int, default=None, help="cos^2n directional spreading exponent n."),
         click.option("--wave-model", type=click.Choice(["kvt2006", "strip_theory"]), default="kvt2006",
                      show_default=True, help="Added-resistance operator."),
         click.option("--wind-sea", is_flag=True, help="Sea grows with the wind (fetch-limited; see --fetch)."),
-        click.option("--fetch", type=float, default=30e3, show_default=True, help="Fetch for --wind-sea [m]."),
+        click.option("--fetch", type=FINITE, default=30e3, show_default=True, help="Fetch for --wind-sea [m]."),
         click.option("--calm", is_flag=True, help="Calm water, ignoring the boat file's waves block."),
     ]
     for o in reversed(opts):

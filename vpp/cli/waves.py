@@ -4,20 +4,21 @@ from __future__ import annotations
 
 import click
 
+from vpp.cli.options import FINITE
 from vpp.cli.support import check_output_file, reporting_errors
 from vpp.errors import InputError
 
 
 @click.command()
 @click.argument("boat_file", type=click.Path(dir_okay=False))
-@click.option("--speed", required=True, type=float, help="Boat speed [kn].")
-@click.option("--hs", required=True, type=float, help="Significant wave height [m].")
-@click.option("--tp", required=True, type=float, help="Peak period [s].")
-@click.option("--heading", default=180.0, show_default=True, type=float,
+@click.option("--speed", required=True, type=FINITE, help="Boat speed [kn].")
+@click.option("--hs", required=True, type=FINITE, help="Significant wave height [m].")
+@click.option("--tp", required=True, type=FINITE, help="Peak period [s].")
+@click.option("--heading", default=180.0, show_default=True, type=FINITE,
               help="Wave heading relative to the track [deg] (180 = head seas, 0 = following).")
 @click.option("--spectrum", default="jonswap", show_default=True,
               type=click.Choice(["pierson-moskowitz", "bretschneider", "ittc", "ittc-1", "jonswap"]))
-@click.option("--gamma", default=3.3, show_default=True, type=float, help="JONSWAP peak enhancement.")
+@click.option("--gamma", default=3.3, show_default=True, type=FINITE, help="JONSWAP peak enhancement.")
 @click.option("--plot", "plot_path", default=None, type=click.Path(dir_okay=False),
               help="Write a PNG of the response operators and spectrum x operator.")
 @click.option("--table", "table_path", default=None, type=click.Path(dir_okay=False),

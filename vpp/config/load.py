@@ -22,7 +22,7 @@ from vpp.config import estimate as est
 from vpp.config import yaml12
 from vpp.config.plausible import check_plausible, check_sail_set
 from vpp.config.schema import BoatSpec
-from vpp.errors import InputError, read_input_file
+from vpp.errors import MAX_INPUT_BYTES, InputError, read_input_file
 from vpp.hydro.appendages import keel_residuary_range_warnings
 from vpp.model_options import ModelOptions
 from vpp.util.units import DEG, KNOT
@@ -52,25 +52,16 @@ class LoadResult:
     carried: tuple[tuple[str, str], ...] = ()
 
 
-#: largest boat or batch file read [bytes]; a complete boat file is ~4 kB
-MAX_FILE_BYTES = 1_000_000
+#: largest user YAML file read, whatever its kind [bytes]; a complete boat file is ~4 kB
+MAX_FILE_BYTES = MAX_INPUT_BYTES
 
 
-def read_yaml(path) -> tuple[dict, bytes]:
-    """Read and parse a user's YAML file: YAML 1.2 scalars, unique keys, bounded size and depth
-    (:mod:`vpp.config.yaml12`), no object construction."""
+def read_yaml(path, what: str = "boat file") -> tuple[dict, bytes]:
+    """Read and parse a user's YAML file (boat, batch, study or course file; ``what`` names it in
+    errors): YAML 1.2 scalars, unique keys, bounded size and depth (:mod:`vpp.config.yaml12`), no
+    object construction. Every user YAML file is read here."""
     p = Path(path)
-    try:
-        size = p.stat().st_size if p.is_file() else 0
-    except OSError:
-        size = 0  # the read below reports why
-    if size > MAX_FILE_BYTES:
-        raise InputError(f"the file is {size:,} bytes; input files are limited to {MAX_FILE_BYTES:,} bytes",
-                         source=str(p))
-    raw, text = read_input_file(p, "boat file")
-    if len(raw) > MAX_FILE_BYTES:
-        raise InputError(f"the file is {len(raw):,} bytes; input files are limited to {MAX_FILE_BYTES:,} bytes",
-                         source=str(p))
+    raw, text = read_input_file(p, what, limit=MAX_FILE_BYTES)
     try:
         data = yaml12.load(text)
     except yaml.MarkedYAMLError as e:
@@ -78,12 +69,11 @@ def read_yaml(path) -> tuple[dict, bytes]:
         where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
         kind = "" if isinstance(e, yaml12.YamlLimitError) else "YAML syntax error at "
         raise InputError(f"{kind}{where}{e.problem}", source=str(p)) from None
-    except (yaml.YAMLError, ValueError) as e:
+    except (yaml.YAMLError, ValueError, RecursionError) as e:
         raise InputError(f"YAML error: {e}", source=str(p)) from None
     if not isinstance(data, dict):
         kind = "empty" if data is None else type(data).__name__
-        raise InputError(f"the file must be a mapping of sections (hull, keel, ...), got {kind}",
-                         source=str(p))
+        raise InputError(f"the {what} must be a mapping of sections, got {kind}", source=str(p))
     return data, raw
 
 
@@ -227,7 +217,7 @@ def _build(spec: BoatSpec, src: str, digest: str) -> LoadResult:
                   sail_sets=tuple(sets), stability=stability, inertia=inertia, limits=limits, conditions=cond,
                   estimated=tuple(dict.fromkeys(p for p, _ in e.carried + e.items)), source_hash=digest,
                   model=ModelOptions(**spec.model.model_dump()))
-    check_plausible(boat, src)
+    check_plausible(boat, src, dict(e.carried + e.items))
     range_warnings = dsyhs_range_warnings(hull) + keel_residuary_range_warnings(hull, keel, xcb=boat.model.keel_xcb) + draft_warnings(hull, keel)
     return LoadResult(boat, tuple(e.items), tuple(range_warnings), tuple(e.carried))
 
@@ -479,16 +469,17 @@ def _gz_table(spec: BoatSpec, src: str, e: est.Estimates, hull: b.Hull):
             _fail(f"stability.gz.arm[1] = {arm[1]}: the boat must be stable at small heel (arm > 0)", src)
         return tuple(x * DEG for x in heel), tuple(float(x) for x in arm)
     if st.gm is not None:
-        gm = st.gm
+        gm, origin = st.gm, f"stability.gm = {st.gm:g} m"
     elif st.vcg is not None:
         gm = est.gm_from_vcg(st.vcg, hull.volume, h.lwl, h.bwl, h.tc, hull.cp, hull.cm, hull.aw / (h.lwl * h.bwl))
-        e.note("stability.gm", f"{gm:.2f} m from vcg (Morrish KB, waterplane inertia)")
+        e.note("stability.gm", f"stability.vcg = {st.vcg:g} m (Morrish KB, waterplane inertia): {gm:.2f} m")
+        origin = f"stability.vcg = {st.vcg:g} m (GM {gm:.2f} m)"
         if gm <= 0:
             _fail(f"stability.vcg = {st.vcg}: gives GM = {gm:.2f} m <= 0 (unstable)", src, "stability.vcg")
     else:
         _fail("stability: give a gz table, gm, or vcg", src, "stability")
     angles = [0, 5, 10, 15, 20, 25, 30, 35, 40, 50, 60]
-    e.note("stability.gz", "GM sin(heel)")
+    e.note("stability.gz", f"{origin} as GM sin(heel) to 60 deg; give stability.gz to set the curve")
     return tuple(a * DEG for a in angles), tuple(est.gz_from_gm(gm, a * DEG) for a in angles)
 
 

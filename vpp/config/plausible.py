@@ -95,14 +95,29 @@ RULES: tuple[Callable[[b.Boat], Iterable[Bound]], ...] = (
     hull_bounds, appendage_bounds, rig_bounds, sail_bounds, stability_bounds, inertia_bounds)
 
 
-def check_plausible(boat: b.Boat, source: str) -> None:
-    """Raise :class:`InputError` for the first value outside its relational bound."""
+def check_plausible(boat: b.Boat, source: str, rules: dict[str, str] | None = None) -> None:
+    """Raise :class:`InputError` for the first value outside its relational bound.
+
+    ``rules`` maps the dotted paths the loader estimated to the rule it used; a value under such a
+    path (``stability.gz.arm[10]`` under ``stability.gz``) is named as "estimated from" that rule,
+    so the user sees which of their values led to it."""
     for rule in RULES:
         for name, value, lo, hi, why in rule(boat):
             if not lo - 1e-9 <= value <= hi + 1e-9:
-                tag = " (estimated)" if name in boat.estimated else ""
-                raise InputError(f"{name} = {value:.4g}{tag}: must be between {lo:.4g} and {hi:.4g} ({why})",
-                                 field=name, source=source)
+                raise InputError(f"{name} = {value:.4g}{estimated_tag(name, boat, rules)}: must be between "
+                                 f"{lo:.4g} and {hi:.4g} ({why})", field=name, source=source)
+
+
+def estimated_tag(name: str, boat: b.Boat, rules: dict[str, str] | None) -> str:
+    """`` (estimated from RULE)`` when ``name`` or a path above it was estimated, else empty."""
+    parts = name.replace("[", ".[").split(".")
+    for k in range(len(parts), 0, -1):
+        path = ".".join(parts[:k]).replace(".[", "[")
+        if rules and path in rules:
+            return f" (estimated from {rules[path]})"
+        if path in boat.estimated:
+            return " (estimated)"
+    return ""
 
 
 def check_sail_set(name: str, kinds: list[str], where: str, source: str) -> None:

@@ -11,7 +11,10 @@ document ("billion laughs"). :class:`Yaml12Loader` fixes each of these:
   ``.inf``/``.nan``, ``null``/``~``; everything else is text (so ``yes`` is the string "yes");
 - a key given twice in one mapping is an error naming both lines;
 - nesting is limited to :data:`MAX_DEPTH` levels and the document expanded through its aliases
-  to :data:`MAX_NODES` nodes.
+  to :data:`MAX_NODES` nodes;
+- an explicit tag must hold a value of its type (``!!bool nonsense`` is an error, not false);
+- a ``%YAML 1.1`` (or any version but 1.2) directive is an error: such a file means its scalars
+  the 1.1 way, and reading them as 1.2 would change them without a word.
 
 Every refusal is a :class:`yaml.MarkedYAMLError` with a line and column, so the caller reports it
 in the same one line as a syntax error.
@@ -28,7 +31,7 @@ import math
 import re
 
 import yaml
-from yaml.events import AliasEvent
+from yaml.events import AliasEvent, DocumentStartEvent
 from yaml.nodes import MappingNode, SequenceNode
 
 #: deepest nesting of mappings and lists accepted (a boat file needs 4)
@@ -72,6 +75,14 @@ class Yaml12Loader(yaml.SafeLoader):
             if not alias:
                 self._depth -= 1
 
+    def compose_document(self):
+        event = self.peek_event()
+        if isinstance(event, DocumentStartEvent) and event.version not in (None, (1, 2)):
+            version = ".".join(map(str, event.version))
+            raise YamlLimitError(None, None, f"the file declares %YAML {version}; this reader reads YAML 1.2 "
+                                 "(write %YAML 1.2 or remove the directive)", event.start_mark)
+        return super().compose_document()
+
     def get_single_node(self):
         node = super().get_single_node()
         if node is not None:
@@ -92,13 +103,13 @@ class Yaml12Loader(yaml.SafeLoader):
         return super().construct_mapping(node, deep=deep)
 
     def construct_yaml_int(self, node):
-        text = self.construct_scalar(node)
+        text = self._typed_scalar(node, "int", "an integer")
         if text.startswith(("0o", "0x")):
             return int(text[2:], 8 if text[1] == "o" else 16)
         return int(text)
 
     def construct_yaml_float(self, node):
-        text = self.construct_scalar(node).lower()
+        text = self._typed_scalar(node, "float", "a number").lower()
         if text.endswith(".nan"):
             return math.nan
         if text.endswith(".inf"):
@@ -106,11 +117,23 @@ class Yaml12Loader(yaml.SafeLoader):
         return float(text)
 
     def construct_yaml_bool(self, node):
-        return self.construct_scalar(node).lower() == "true"
+        return self._typed_scalar(node, "bool", "true or false").lower() == "true"
+
+    def _typed_scalar(self, node, kind: str, meaning: str) -> str:
+        """The scalar's text, which must match the core schema's pattern for ``kind`` (an explicit
+        ``!!int``/``!!float``/``!!bool`` tag on other text is refused, naming the value)."""
+        text = self.construct_scalar(node)
+        pattern = _PATTERNS[f"tag:yaml.org,2002:{kind}"]
+        if kind == "float" and _PATTERNS["tag:yaml.org,2002:int"].match(text):
+            return text  # !!float 3 is 3.0
+        if not pattern.match(text):
+            raise YamlLimitError(None, None, f"!!{kind} {_short(text)}: must be {meaning}", node.start_mark)
+        return text
 
 
+_PATTERNS = {tag: re.compile(pattern) for tag, pattern, _ in _CORE}
 for _tag, _pattern, _first in _CORE:
-    Yaml12Loader.add_implicit_resolver(_tag, re.compile(_pattern), _first)
+    Yaml12Loader.add_implicit_resolver(_tag, _PATTERNS[_tag], _first)
 Yaml12Loader.add_constructor("tag:yaml.org,2002:int", Yaml12Loader.construct_yaml_int)
 Yaml12Loader.add_constructor("tag:yaml.org,2002:float", Yaml12Loader.construct_yaml_float)
 Yaml12Loader.add_constructor("tag:yaml.org,2002:bool", Yaml12Loader.construct_yaml_bool)

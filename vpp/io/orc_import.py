@@ -161,19 +161,37 @@ def gz_arm(gm, heel_deg):
     return max(gm * s * (1.0 - GZ_CURVATURE * s * s), 0.0)
 
 
+#: the range of each certificate size the import reads (boat.sizes key -> (lo, hi), unit): the
+#: certified fleet's span with a wide margin (smallest certified boats ~5 m LOA, largest ~40 m), so
+#: a wrong value is named here instead of failing deep in the estimates
+SIZE_RANGES = {"loa": (2.0, 120.0, "m"), "beam": (0.5, 30.0, "m"), "draft": (0.1, 15.0, "m"),
+               "displacement": (50.0, 2e6, "kg"), "main": (0.0, 5000.0, "m^2"), "genoa": (0.0, 5000.0, "m^2"),
+               "spinnaker": (0.0, 10000.0, "m^2"), "spinnaker_asym": (0.0, 10000.0, "m^2"),
+               "crew": (0.0, 5000.0, "kg"), "wetted_surface": (0.0, 3000.0, "m^2")}
+
+
 def _num(sizes, key, *, required=True):
     v = sizes.get(key)
+    where = f"boat.sizes.{key}"
     if v is None:
         if required:
-            raise InputError(f"boat.sizes.{key}: required field is missing", field=f"boat.sizes.{key}")
+            raise InputError(f"{where}: required field is missing", field=where)
         return 0.0
+    if isinstance(v, bool) or not isinstance(v, int | float | str):
+        raise InputError(f"{where} = {_shown(v)}: must be a number", field=where)
     try:
         v = float(v)
-    except (TypeError, ValueError):
-        raise InputError(f"boat.sizes.{key} = {v!r}: must be a number", field=f"boat.sizes.{key}") from None
-    if not math.isfinite(v) or v < 0 or (required and v == 0):
-        raise InputError(f"boat.sizes.{key} = {v!r}: must be a positive number", field=f"boat.sizes.{key}")
+    except (TypeError, ValueError, OverflowError):
+        raise InputError(f"{where} = {_shown(v)}: must be a number", field=where) from None
+    lo, hi, unit = SIZE_RANGES[key]
+    if not math.isfinite(v) or not lo <= v <= hi or (required and v == 0):
+        raise InputError(f"{where} = {v!r}: must be between {lo:g} and {hi:g} {unit}", field=where)
     return v
+
+
+def _shown(v) -> str:
+    text = repr(v)
+    return text if len(text) <= 60 else text[:57] + "..."
 
 
 def _r(x, nd=3):
@@ -621,14 +639,20 @@ def write_boat_yaml(boat_dict: dict, estimates, path, header: str = "") -> Path:
     return atomic_write_text(path, boat_yaml_text(boat_dict, estimates, header))
 
 
+#: largest certificate file read [bytes] (the ORC sample of 400 boats is ~3.5 MB)
+MAX_CERTIFICATE_BYTES = 64_000_000
+
+
 def read_certificates(path) -> list[dict]:
     """Read a certificate file: one record (JSON object) or an array of records."""
     p = Path(path)
-    _, text = read_input_file(p, "certificate file")
+    _, text = read_input_file(p, "certificate file", limit=MAX_CERTIFICATE_BYTES)
     try:
         data = json.loads(text)
     except json.JSONDecodeError as e:
         raise InputError(f"JSON syntax error at line {e.lineno}, column {e.colno}: {e.msg}", source=str(p)) from None
+    except RecursionError:
+        raise InputError("JSON nested too deeply to be a certificate file", source=str(p)) from None
     records = data if isinstance(data, list) else [data]
     for i, r in enumerate(records):
         if not isinstance(r, dict):
@@ -671,8 +695,20 @@ def select_record(records: list[dict], sailnumber: str | None, source: str = "<c
 
 def import_certificate(record: dict, out_path, source: str | None = None,
                        write: Callable = write_boat_yaml):
-    """Import one record and write the boat file; returns (path, boat_dict, estimates)."""
-    boat_dict, estimates = certificate_to_boat_dict(record)
+    """Import one record and write the boat file; returns (path, boat_dict, estimates).
+
+    The boat is validated before anything is written: an import the loader refuses raises
+    :class:`InputError` and leaves a file already at ``out_path`` as it was."""
+    from vpp.config import boat_from_dict
+
+    try:
+        boat_dict, estimates = certificate_to_boat_dict(record)
+    except (ArithmeticError, ValueError) as e:
+        if isinstance(e, InputError):
+            raise
+        raise InputError(f"the certificate's sizes are inconsistent: no boat can be estimated from them ({e})",
+                         source=source) from None
+    boat_from_dict(boat_dict, source=f"{out_path} (not written; estimated from the certificate)")
     path = write(boat_dict, estimates, out_path, certificate_header(record, source))
     return path, boat_dict, estimates
 
@@ -710,6 +746,20 @@ def record_file_stem(record: dict) -> str:
     return s or "boat"
 
 
+def record_file_names(records: list[dict]) -> list[str]:
+    """The boat file name of each record in a multi-import (``SAILNUMBER_NAME.yaml``, a suffix
+    ``_2``, ``_3``... where two records would share one), in the records' order."""
+    names, used = [], set()
+    for r in records:
+        stem = record_file_stem(r)
+        n, name = 2, stem
+        while name in used:
+            name, n = f"{stem}_{n}", n + 1
+        used.add(name)
+        names.append(f"{name}.yaml")
+    return names
+
+
 def import_many(records: list[dict], out_dir, source: str | None = None,
                 progress: Callable[[int, int], None] | None = None):
     """Import every record into ``out_dir`` (one boat file each); returns (summary rows, errors).
@@ -721,15 +771,10 @@ def import_many(records: list[dict], out_dir, source: str | None = None,
     from vpp.config import boat_from_dict
 
     out = Path(out_dir)
-    rows, errors, used = [], {}, set()
-    for k, r in enumerate(records):
-        stem = record_file_stem(r)
-        n, name = 2, stem
-        while name in used:
-            name, n = f"{stem}_{n}", n + 1
-        used.add(name)
+    rows, errors = [], {}
+    for k, (r, name) in enumerate(zip(records, record_file_names(records))):
         try:
-            path, d, est = import_certificate(r, out / f"{name}.yaml", source=source)
+            path, d, est = import_certificate(r, out / name, source=source)
             warnings = boat_from_dict(d, source=str(path)).warnings
         except InputError as e:
             errors[f"{r.get('sailnumber')} {r.get('name') or ''}".strip()] = str(e)

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from vpp.io.atomic import atomic_write_text
+from vpp.io.atomic import all_or_nothing, atomic_write_text, reserve
 from vpp.io.json_text import json_text
 from vpp.solve.result import COLUMNS, Polar
 
@@ -23,8 +23,8 @@ if TYPE_CHECKING:  # a polar's tables are pandas frames; the module itself is im
 
 
 def slug(name: str) -> str:
-    """A file-name-safe version of a boat name."""
-    s = re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("_")
+    """A file-name-safe version of a boat name: one path component, never ``.``, ``..`` or hidden."""
+    s = re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("_").lstrip(".")
     return s or "boat"
 
 
@@ -140,11 +140,18 @@ def write_polar(polar: Polar, out_dir, formats=("csv", "table", "json", "png"), 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     stem = stem or slug(polar.boat_name)
+    if stem in (".", "..") or Path(stem).name != stem:
+        raise ValueError(f"file stem {stem!r} must be a file name, not a path")
     paths: list[Path] = []
-    for f in formats:
-        write = (writers or {}).get(f, WRITERS[f][1])
-        got = write(polar, out / f"{stem}{WRITERS[f][0]}")
-        paths += got if isinstance(got, list) else [got]
+    with all_or_nothing():  # a full disk leaves every old file, not a new CSV beside an old JSON
+        for f in formats:
+            dest = out / f"{stem}{WRITERS[f][0]}"
+            if f in (writers or {}):  # another process writes it: into a temporary renamed with the rest
+                writers[f](polar, reserve(dest))
+                paths.append(dest)
+                continue
+            got = WRITERS[f][1](polar, dest)
+            paths += got if isinstance(got, list) else [got]
     return paths
 
 

@@ -302,7 +302,7 @@ def load_variants(path) -> BatchSpec:
     are kept.
     """
     src = Path(path)
-    doc, _ = read_yaml(src)
+    doc, _ = read_yaml(src, "batch file")
     unknown = [k for k in doc if k not in _TOP_KEYS]
     if unknown:
         near = difflib.get_close_matches(str(unknown[0]), _TOP_KEYS, n=1)

@@ -239,7 +239,7 @@ def load_study(path) -> Study:
     """Read and validate a study file (paths in it are relative to its folder)."""
     from vpp.config.load import read_yaml
 
-    doc, _ = read_yaml(path)
+    doc, _ = read_yaml(path, "study file")
     return study_from_dict(doc, str(path), Path(path).parent)
 
 
