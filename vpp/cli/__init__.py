@@ -34,7 +34,7 @@ class _OneLineErrors(click.Group):
             sys.exit(e.exit_code)
         except click.Abort:
             click.echo("aborted", err=True)
-            sys.exit(1)
+            sys.exit(130)
         sys.exit(rv if isinstance(rv, int) else 0)
 
 
@@ -74,7 +74,11 @@ def run() -> None:
     collects less often, and freezes its heap before it exits (refcounting and finalizers still run;
     only the exit's search for cycles in a heap about to be released is skipped). Library callers and
     ``CliRunner`` tests call :func:`main` and keep their own collector settings."""
+    from vpp.io.atomic import remove_temporaries
+    from vpp.util.procs import stop_on_interrupt
+
     gc.set_threshold(GC_YOUNG_THRESHOLD, *gc.get_threshold()[1:])
+    stop_on_interrupt(cleanup=(remove_temporaries,))  # Ctrl-C: no process, no temporary file left; exit 130
     try:
         main()
     finally:

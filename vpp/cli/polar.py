@@ -89,7 +89,9 @@ def _write(result, out_dir, fmts, writers):
     try:
         return write_polar(result, out_dir, fmts, writers=writers)
     except OSError as e:
-        raise InputError(f"--out = {out_dir}: cannot write there ({e.strerror or e})") from None
+        where = e.filename or out_dir
+        raise InputError(f"--out = {out_dir}: cannot write {where} ({e.strerror or e}); no file of this "
+                         "polar was replaced") from None
     except ValueError as e:  # a navigation format that cannot hold this polar (e.g. qtvlm, failed points)
         raise InputError(f"--format: {e}") from None
 

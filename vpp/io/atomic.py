@@ -117,7 +117,8 @@ def reserve(path: str | os.PathLike[str]) -> Path:
 def all_or_nothing():
     """Write every file of the block, or none: atomic writes inside are staged and renamed into
     place together when the block ends without an error; on an error every staged file is removed
-    and the destinations keep their old content."""
+    and the destinations keep their old content. A block inside another renames its own files when
+    it ends (the outer block does not wait for them)."""
     stage: list = []
     token = _STAGE.set(stage)
     try:
@@ -128,14 +129,17 @@ def all_or_nothing():
             _discard(tmp)
         raise
     _STAGE.reset(token)
-    for i, (tmp, dest) in enumerate(stage):
-        try:
-            os.replace(tmp, dest)
-            _LIVE.discard(tmp)
-        except BaseException:
-            for rest, _ in stage[i:]:
-                _discard(rest)
-            raise
+    from vpp.util.procs import uninterrupted
+
+    with uninterrupted():  # Ctrl-C waits for the renames: never half the set renamed
+        for i, (tmp, dest) in enumerate(stage):
+            try:
+                os.replace(tmp, dest)
+                _LIVE.discard(tmp)
+            except BaseException:
+                for rest, _ in stage[i:]:
+                    _discard(rest)
+                raise
 
 
 def remove_temporaries() -> None:

@@ -833,9 +833,11 @@ def _store(out: Path, v: Variant, key: str, polar: Polar, formats: Sequence[str]
     folder = out / v.folder
     polar.boat_name = f"{v.boat.name} [{v.name}]"
     polar.meta = dict(polar.meta) | {"variant": v.name, "overrides": v.overrides, "cache_key": key}
-    files = write_polar(polar, folder, formats, stem=v.folder) if formats else []
-    folder.mkdir(parents=True, exist_ok=True)
+    if out.resolve() not in folder.resolve().parents:  # slug() gives one component; this keeps it so
+        raise InputError(f"variant {v.name!r}: its folder {folder} is not inside {out}")
     boat_sha = hashlib.sha256(canonical_json(boat_content(v.data)).encode()).hexdigest()
+    files = write_polar(polar, folder, formats, stem=v.folder) if formats else []  # all new or all old
+    folder.mkdir(parents=True, exist_ok=True)
     write_result(folder, v.name, key, v.overrides, polar, files, boat_sha256=boat_sha)
     return VariantResult(v.name, key, v.overrides, polar.table, polar.meta, [p.name for p in files])
 

@@ -79,3 +79,93 @@ def folder_lock(folder, what: str = "batch"):
         yield
     finally:
         os.close(fd)  # releases the lock
+
+
+# --------------------------------------------------------------------------- Ctrl-C
+#: exit code of a command stopped by SIGINT (128 + 2, as a shell reports it)
+EXIT_INTERRUPTED = 130
+_critical = 0
+_pending: list[int] = []
+
+
+def descendants(pid: int | None = None) -> list[int]:
+    """Every living descendant of ``pid`` (default: this process), children first; Linux ``/proc``,
+    elsewhere the children :mod:`multiprocessing` knows."""
+    root = os.getpid() if pid is None else pid
+    parents: dict[int, list[int]] = {}
+    try:
+        entries = os.listdir("/proc")
+    except OSError:
+        import multiprocessing
+
+        return [p.pid for p in multiprocessing.active_children() if p.pid]
+    for name in entries:
+        if not name.isdigit():
+            continue
+        try:
+            with open(f"/proc/{name}/stat", "rb") as fh:
+                ppid = int(fh.read().rsplit(b")", 1)[1].split()[1])
+        except (OSError, ValueError, IndexError):
+            continue  # gone meanwhile
+        parents.setdefault(ppid, []).append(int(name))
+    out, todo = [], [root]
+    while todo:
+        kids = parents.get(todo.pop(), [])
+        out += kids
+        todo += kids
+    return out
+
+
+@contextlib.contextmanager
+def uninterrupted():
+    """Hold Ctrl-C back for the ``with`` block (renaming a set of finished files into place); a SIGINT
+    that arrives meanwhile stops the process when the block ends."""
+    global _critical
+    _critical += 1
+    try:
+        yield
+    finally:
+        _critical -= 1
+        if not _critical and _pending:
+            _abort(_pending[0])
+
+
+def stop_on_interrupt(cleanup=()) -> None:
+    """Make SIGINT stop this process at once: every descendant process (solver workers, the plotting
+    process, a compiler) is killed, each ``cleanup()`` runs (temporary files), ``aborted`` is printed
+    and the process exits with :data:`EXIT_INTERRUPTED`. Call it from the main thread of a command's
+    process; forked workers inherit the handler and just exit (their parent reports)."""
+    owner = os.getpid()
+
+    def handler(signum, frame):
+        if os.getpid() != owner:  # a forked worker: its parent stops the command
+            os._exit(EXIT_INTERRUPTED)
+        if _critical:
+            _pending.append(signum)
+            return
+        _abort(signum)
+
+    global _cleanup
+    _cleanup = tuple(cleanup)
+    signal.signal(signal.SIGINT, handler)
+
+
+_cleanup: tuple = ()
+
+
+def _abort(signum: int) -> None:
+    for pid in descendants():
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except OSError:
+            pass
+    for fn in _cleanup:
+        try:
+            fn()
+        except Exception:  # noqa: BLE001 - exiting anyway; the others still run
+            pass
+    try:
+        os.write(2, b"\naborted\n")
+    except OSError:
+        pass
+    os._exit(EXIT_INTERRUPTED)
