@@ -14,9 +14,9 @@ from vpp.cli.support import (
     check_grid_size,
     check_output_dir,
     exit_for_failed_points,
+    parse_formats,
     reporting_errors,
 )
-from vpp.errors import InputError
 from vpp.util.progress import progress_callback
 
 
@@ -63,10 +63,7 @@ def batch(variants_file, out_dir, jobs, scheduler, tws_text, twa_text, formats, 
         run_batch,
     )
 
-    fmts = [f.strip() for f in formats.split(",") if f.strip()]
-    for f in fmts:
-        if f not in WRITERS:
-            raise InputError(f"--format = {f!r}: must be one of {', '.join(WRITERS)}")
+    fmts = parse_formats(formats, WRITERS)
     if "csv" not in fmts:
         fmts.insert(0, "csv")
     tws = parse_grid(tws_text, "--tws", 1, 60, "kn") if tws_text else None
@@ -74,7 +71,7 @@ def batch(variants_file, out_dir, jobs, scheduler, tws_text, twa_text, formats, 
     if scheduler is not None:
         check_scheduler_address(scheduler)
     model = model_from_cli(model_pairs)
-    spec = load_variants(variants_file)
+    spec = load_variants(variants_file, progress=_validation_progress(quiet))
     out = check_output_dir(Path(out_dir) if out_dir else Path("polars") / spec.stem, "--out")  # before solving
     for bad in spec.invalid:
         click.echo(f"error: {bad.message}", err=True)
@@ -111,6 +108,22 @@ def batch(variants_file, out_dir, jobs, scheduler, tws_text, twa_text, formats, 
     if result.errors:
         sys.exit(EXIT_BUG)
     exit_for_failed_points(int(failed.sum()) if failed is not None else 0, "batch")
+
+
+#: from this many variants on, validating them (~6 ms each) is announced on stderr
+ANNOUNCE_VARIANTS = 1000
+
+
+def _validation_progress(quiet: bool):
+    """The progress of validating the variants where there are :data:`ANNOUNCE_VARIANTS` or more
+    (None when quiet): the progress line or bar of every long job."""
+    bar = progress_callback(quiet, "validating", "variants")
+
+    def cb(done, total):
+        if bar is not None and total >= ANNOUNCE_VARIANTS:
+            bar(done + 1, total)
+
+    return cb if bar is not None else None
 
 
 COMMANDS = (batch,)

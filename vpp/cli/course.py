@@ -53,13 +53,12 @@ def _courses(names):
 
 def _polar_grid(boat_file, tws, twa_text, jobs, quiet, waves_cli):
     """The boat's polar as a PolarGrid: read from a polar CSV, or solved from a boat file."""
-    from vpp.io.polar_table import PolarFormatError, PolarGrid, read_polar_csv
+    from vpp.cli.support import read_polar_input
+    from vpp.io.polar_table import PolarFormatError, PolarGrid
 
     if boat_file.lower().endswith(".csv"):
         try:
-            return PolarGrid.from_dataframe(read_polar_csv(boat_file)), Path(boat_file).stem
-        except FileNotFoundError:
-            raise InputError(f"file not found: {boat_file}") from None
+            return PolarGrid.from_dataframe(read_polar_input(boat_file)), Path(boat_file).stem
         except PolarFormatError as e:
             raise InputError(str(e)) from None
     from vpp.cli.options import parse_grid

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from vpp.cli.support import check_output_file, reporting_errors
+from vpp.cli.support import check_output_file, reporting_errors, require_path
 from vpp.errors import InputError
 
 #: every --format choice: the navigation formats of vpp.io.export plus the targets tables
@@ -25,20 +25,16 @@ def export(polar_csv, fmt, output, decimals):
     """Export POLAR_CSV (written by `vpp polar`) for navigation software."""
     from pathlib import Path
 
+    from vpp.cli.support import read_polar_input
     from vpp.io.export import SUFFIX_FORMATS, export_polar, write_targets
-    from vpp.io.polar_table import PolarFormatError, read_polar_csv
 
+    require_path(output, "-o")
     out = Path(output)
     fmt = fmt or SUFFIX_FORMATS.get(out.suffix.lower())
     if fmt is None:
         raise InputError(f"--format is required for -o {output} (suffix {out.suffix or 'none'}); "
                          f"choose one of {', '.join(EXPORT_CHOICES)}")
-    try:
-        df = read_polar_csv(polar_csv)
-    except FileNotFoundError:
-        raise InputError(f"file not found: {polar_csv}") from None
-    except PolarFormatError as e:
-        raise InputError(str(e)) from None
+    df = read_polar_input(polar_csv)
     check_output_file(out, "-o")
     try:
         if fmt == "targets":

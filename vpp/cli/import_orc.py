@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from vpp.cli.support import check_output_file, reporting_errors
+from vpp.cli.support import check_output_file, reporting_errors, require_path
 from vpp.errors import InputError
 
 #: the multi-import's table of what was estimated for each boat, in the output folder
@@ -38,6 +38,7 @@ def import_orc(cert_file, sailnumber, boat_name, all_records, type_regex, out_pa
 
     from vpp.io.orc_import import read_certificates
 
+    require_path(out_path, "-o")
     out = Path(out_path)
     many = all_records or type_regex is not None or out_path.endswith(("/", "\\")) or out.is_dir()
     records = read_certificates(cert_file)

@@ -14,7 +14,13 @@ from vpp.cli.options import (
     solve_options,
     waves_from_cli,
 )
-from vpp.cli.support import check_grid_size, check_output_dir, exit_for_failed_points, reporting_errors
+from vpp.cli.support import (
+    check_grid_size,
+    check_output_dir,
+    exit_for_failed_points,
+    parse_formats,
+    reporting_errors,
+)
 from vpp.errors import InputError
 
 
@@ -51,10 +57,7 @@ def polar(boat_file, tws_text, twa_text, out_dir, formats, sail_sets, every_set,
     model = boat.model.replace(model_from_cli(model_pairs) or {})
     tws = parse_grid(tws_text, "--tws", 1, 60, "kn") if tws_text else None
     twa = parse_grid(twa_text, "--twa", 25, 180, "deg") if twa_text else None
-    fmts = [f.strip() for f in formats.split(",") if f.strip()]
-    for f in fmts:
-        if f not in WRITERS:
-            raise InputError(f"--format = {f!r}: must be one of {', '.join(WRITERS)}")
+    fmts = parse_formats(formats, WRITERS)
     valid_sets = [s.name for s in boat.sail_sets]
     for s in sail_sets:
         if s not in valid_sets:

@@ -3,12 +3,17 @@
 from __future__ import annotations
 
 import functools
+import io
 import os
 import sys
 import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import click
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 from vpp.errors import InputError, one_line
 
@@ -44,6 +49,7 @@ def check_output_dir(path, option: str) -> Path:
     Raises :class:`InputError` naming the option and the reason (a file in the way, no
     permission, a read-only file system).
     """
+    require_path(path, option)
     p = Path(path)
     try:
         p.mkdir(parents=True, exist_ok=True)
@@ -54,9 +60,26 @@ def check_output_dir(path, option: str) -> Path:
     return p
 
 
+def require_path(path, option: str) -> None:
+    if not str(path).strip():
+        raise InputError(f"{option} = {str(path)!r}: give a path (an empty one would mean the current folder)")
+
+
+def parse_formats(text: str, writers) -> list[str]:
+    """``csv,table,json`` -> the list of format names, each one of ``writers``; none at all is an error."""
+    fmts = [f.strip() for f in text.split(",") if f.strip()]
+    for f in fmts:
+        if f not in writers:
+            raise InputError(f"--format = {f!r}: must be one of {', '.join(writers)}")
+    if not fmts:
+        raise InputError(f"--format = {text!r}: no format given; choose from {', '.join(writers)}")
+    return fmts
+
+
 def check_output_file(path, option: str) -> Path:
     """Prove that the file ``path`` can be written (its folder exists and takes a new file, and an
     existing file there is a writable file), before any work. Raises :class:`InputError`."""
+    require_path(path, option)
     p = Path(path)
     folder = p.parent if str(p.parent) else Path(".")
     if p.is_dir():
@@ -72,6 +95,39 @@ def check_output_file(path, option: str) -> Path:
     if p.exists() and not os.access(p, os.W_OK):
         raise InputError(f"{option} = {path}: the existing file is not writable")
     return p
+
+
+#: largest polar CSV read [bytes] (a 60 x 180 grid with three sail sets is ~5 MB)
+MAX_POLAR_CSV_BYTES = 64_000_000
+
+
+class _NamedText(io.StringIO):
+    """A text buffer that prints as its file's name, so the CSV reader's errors name the file."""
+
+    def __init__(self, text: str, name: str):
+        super().__init__(text)
+        self.label = name
+
+    def __str__(self):
+        return self.label
+
+    __repr__ = __str__
+
+
+def read_polar_input(path) -> pd.DataFrame:
+    """A polar CSV given on the command line, read bounded and checked for export and courses:
+    not truncated, finite and in-range TWS, TWA and speeds, something converged
+    (:func:`vpp.io.export.check_exportable`). Every problem is one :class:`InputError` naming the file."""
+    from vpp.errors import read_input_file
+    from vpp.io.export import check_exportable, check_polar_text
+    from vpp.io.polar_table import PolarFormatError, read_polar_csv
+
+    _, text = read_input_file(path, "polar CSV", limit=MAX_POLAR_CSV_BYTES)
+    try:
+        check_polar_text(text, str(path))
+        return check_exportable(read_polar_csv(_NamedText(text, str(path))), str(path))
+    except PolarFormatError as e:
+        raise InputError(str(e)) from None
 
 
 #: largest grid solved without --force: TWS x (TWA + beat + run) x sail sets

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 import click
 
 from vpp.cli.options import FINITE
@@ -38,8 +40,10 @@ def waves(boat_file, speed, hs, tp, heading, spectrum, gamma, plot_path, table_p
         if not lo <= v <= hi:
             raise InputError(f"{name} = {v:g} {unit}: must be between {lo:g} and {hi:g} {unit}".rstrip())
     for option, path in (("--table", table_path), ("--plot", plot_path)):
-        if path:
+        if path is not None:
             check_output_file(path, option)
+    if plot_path and table_path and os.path.realpath(plot_path) == os.path.realpath(table_path):
+        raise InputError(f"--plot and --table are the same file ({plot_path}); the plot would replace the table")
     boat = load_boat(boat_file)
     sea = SeaState(hs, tp, spectrum, gamma)
     rows, table = waves_report(boat, speed * KNOT, sea, heading * DEG)

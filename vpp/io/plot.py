@@ -196,7 +196,7 @@ def _draw_sail_chart(ax, table: dict, all_sets: dict, sets) -> None:
         e = _by_tws(_rows(t, t["point"] == pt))
         ax.plot(e["twa_deg"].astype(float), e["tws_kn"].astype(float), style, color="k", lw=1.5, label=f"{pt} angle")
     ax.set_xlim(min(x[0], float(np.min(t["twa_deg"])) if len(t["twa_deg"]) else x[0]) - 2, 180)
-    ax.set_ylim(y[0], y[-1])
+    ax.set_ylim(y[0] - 1.0, y[-1] + 1.0) if y[-1] <= y[0] else ax.set_ylim(y[0], y[-1])  # one TWS: a 2 kn band
     ax.set_xlabel("TWA [deg]")
     ax.set_ylabel("TWS [kn]")
     ax.set_title("sail crossover: fastest sail set (interpolated between solved points)", fontsize=10)

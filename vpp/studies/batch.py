@@ -268,11 +268,20 @@ def _fmt_value(v: Any) -> str:
     return f"{v:g}"
 
 
+#: most variants one batch file may hold (a sweep is counted before it is built); validating takes ~6 ms each
+MAX_VARIANTS = 20_000
+
+
 def sweep_variants(sweep: dict[str, list]) -> list[tuple[str, dict[str, Any]]]:
     """The product of the sweep lists: ``[(name, overrides), ...]``, the last path varying fastest."""
     paths = list(sweep)
     if not paths:
         return []
+    n = math.prod(len(sweep[p]) for p in paths)
+    if n > MAX_VARIANTS:
+        sizes = " x ".join(str(len(sweep[p])) for p in paths)
+        raise InputError(f"sweep: {sizes} = {n:,} variants; at most {MAX_VARIANTS:,} (split the sweep into "
+                         "several files)", field="sweep")
     out = []
     for combo in itertools.product(*(sweep[p] for p in paths)):
         ov = dict(zip(paths, combo))
@@ -294,8 +303,9 @@ def validate_variant(name: str, overrides: dict[str, Any], base: dict) -> Varian
     return Variant(name, dict(overrides), data, res.boat, res.warnings)
 
 
-def load_variants(path) -> BatchSpec:
-    """Read a variants file, load its base boat file and validate every variant.
+def load_variants(path, progress: Callable[[int, int], None] | None = None) -> BatchSpec:
+    """Read a variants file, load its base boat file and validate every variant (``progress(done,
+    total)`` is called before each).
 
     File-level problems (unreadable file, unknown top-level key, missing or invalid base) raise
     :class:`InputError`; a bad variant is collected in :attr:`BatchSpec.invalid` and the others
@@ -343,11 +353,16 @@ def load_variants(path) -> BatchSpec:
                                                  "dotted path: value"))
         else:
             candidates.append((label, ov))
-    candidates += sweep_variants(sweep)
+    try:
+        candidates += sweep_variants(sweep)
+    except InputError as e:
+        raise InputError(str(e), source=str(src), field="sweep") from None
 
     variants: list[Variant] = []
     seen: dict[str, str] = {}
-    for name, ov in candidates:
+    for k, (name, ov) in enumerate(candidates):
+        if progress is not None:
+            progress(k, len(candidates))
         folder = slug(name)
         if folder in seen:
             other = seen[folder]

@@ -54,7 +54,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
 import pandas as pd
@@ -135,6 +135,9 @@ class ObjectiveSpec(_Strict):
             raise ValueError("course needs tws: the wind speeds [kn] whose allowances are averaged")
         if any(not 1 <= t <= 60 for t in self.tws or ()):
             raise ValueError(f"tws = {self.tws}: every value must be between 1 and 60 kn")
+        if self.vmg is not None and not any(t.beat or t.run for t in self.vmg):
+            raise ValueError("vmg: every beat and run weight is 0, so there is nothing to optimise; give a "
+                             "weight such as {tws: 12, beat: 1.0}")
         return self
 
 
@@ -172,7 +175,8 @@ class StudySpec(_Strict):
     variables: dict[str, VariableSpec] = Field(min_length=1, max_length=20)
     objective: ObjectiveSpec
     constraints: list[ConstraintSpec] = Field(default_factory=list, max_length=20)
-    twa: list[float] | None = Field(None, min_length=1, max_length=100)
+    twa: list[Annotated[float, Field(ge=25, le=180)]] | None = Field(None, min_length=1, max_length=100,
+                                                                     description="grid TWA [deg]")
     sail_sets: list[str] | None = Field(None, min_length=1)
     solver: SolverSpec = Field(default_factory=SolverSpec)
     pareto: ParetoSpec | None = None
