@@ -186,3 +186,19 @@ def test_the_all_or_nothing_block_keeps_old_files_on_any_error(tmp_path):
         atomic_write_text(tmp_path / "b", "new b")
         assert (tmp_path / "a").read_text() == "old a"  # nothing is renamed before the block ends
     assert snapshot(tmp_path) == {"a": b"new a", "b": b"new b"}
+
+
+@pytest.mark.skipif(not Path("/proc/self/fd").is_dir(), reason="needs /proc to name a descriptor's file")
+def test_batch_on_a_full_disk_names_the_file_and_keeps_the_old_variant(tmp_path, monkeypatch, full_disk_for):
+    spec = tmp_path / "v.yaml"
+    spec.write_text(f"base: {YD41}\nvariants:\n  - name: base\n")
+    out = tmp_path / "o"
+    monkeypatch.setattr(vpp.solve, "solve_polar", lambda *a, **k: _stub_polar(6.0))
+    args = ("batch", spec, "--out", out, "--jobs", "1", "--quiet", "--tws", "10", "--twa", "90")
+    assert run(*args).exit_code == 0
+    old = snapshot(out / "base")
+    monkeypatch.setattr(vpp.solve, "solve_polar", lambda *a, **k: _stub_polar(7.0))
+    full_disk_for(".txt")
+    msg = one_line(run(*args, "--format", "csv,table,json", "--tws", "12"))
+    assert str(out / "base" / "base.txt") in msg
+    assert snapshot(out / "base") == old
