@@ -119,7 +119,7 @@ def judge(before, after, root: Path, targets: list[Path], code: int) -> list[str
     rel = [str(t.relative_to(root)) for t in targets]
 
     def under(name):
-        return any(name == t or name.startswith(t.rstrip("/") + "/") for t in rel)
+        return any(t == "." or name == t or name.startswith(t.rstrip("/") + "/") for t in rel)
 
     done = code in (0, 3)
     problems = []
@@ -230,7 +230,7 @@ def variants_case(rng: random.Random, w: World):
                                           rng.choice(fuzz_inputs.EXTREMES + fuzz_inputs.JUNK + [1.0, 16.5])}}
                            for _ in range(rng.randint(1, 3))]
     if rng.random() < 0.5:
-        n = rng.choice([1, 2, 5, 300, 3000])
+        n = rng.choice([1, 2, 5, 40, 30_000])  # 40 x 40 validates in seconds; 30,000 is refused before it is built
         doc["sweep"] = {"rig.P": [16.0 + 0.001 * k for k in range(n)],
                         rng.choice(["rig.E", "keel.span", "hull.lwl", "nope.x", "rig"]): rng.choice(
                             [[5.8], [5.8, 6.0], list(range(n)), [], "x", [None]])}
@@ -483,6 +483,9 @@ def campaign(n: int, seed: int, real: int):
             if isinstance(r.exception, BaseException) and outcome == "traceback":
                 problems[-1] += (repr(r.exception)[:200],)
             _remove(root)
+            if (i + 1) % 200 == 0:
+                print(f"  ... {i + 1} cases, {sum(sum(c.values()) for c in counts.values())} outcomes, "
+                      f"{len(problems)} problem(s)", file=sys.stderr, flush=True)
     return counts, problems, options_seen, len(kinds)
 
 

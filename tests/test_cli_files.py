@@ -50,7 +50,8 @@ def _record(**sizes) -> dict:
 
 
 # ---------------------------------------------------------------- import-orc
-@pytest.mark.parametrize("sizes", [{"loa": 1e308}, {"loa": True}, {"displacement": 100.0}, {"draft": 0.3}])
+@pytest.mark.parametrize("sizes", [{"loa": 1e308}, {"loa": True}, {"displacement": 100.0}, {"draft": 0.3},
+                                   {"draft": 15.0}])
 def test_a_failed_import_leaves_the_users_file(tmp_path, sizes):
     """{"displacement": 100} converts but fails the loader (a GZ arm beyond the beam); the others
     fail in the conversion. Either way the existing boat file keeps every byte."""
@@ -60,7 +61,7 @@ def test_a_failed_import_leaves_the_users_file(tmp_path, sizes):
     mine.write_bytes(YD41.read_bytes())
     msg = one_line(run("import-orc", cert, "-o", mine))
     assert mine.read_bytes() == YD41.read_bytes()
-    assert "boat.sizes" in msg or "not written" in msg
+    assert "boat.sizes" in msg or "not written" in msg or "inconsistent" in msg
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []  # no temporary left
 
 
@@ -118,6 +119,16 @@ def test_a_batch_variant_named_dot_dot_stays_inside_out(tmp_path):
     run_batch(spec, out, jobs=1, solve=_stub_solve, formats=("csv",))
     written = {p.resolve() for p in tmp_path.rglob("*") if p.is_file()} - {spec_file.resolve()}
     assert written and all(out.resolve() in p.parents for p in written), sorted(map(str, written))
+
+
+def test_a_variant_name_too_long_for_a_folder_is_invalid_not_an_os_error(tmp_path):
+    from vpp.studies.batch import MAX_FOLDER_NAME, load_variants
+
+    spec_file = tmp_path / "v.yaml"
+    spec_file.write_text(f"base: {YD41}\nvariants:\n  - name: {'x' * 300}\n  - name: {'y' * MAX_FOLDER_NAME}\n")
+    spec = load_variants(spec_file)
+    assert [v.name for v in spec.variants] == ["y" * MAX_FOLDER_NAME]
+    assert len(spec.invalid) == 1 and "300 characters" in spec.invalid[0].message
 
 
 # ---------------------------------------------------------------- all new or all old on a full disk

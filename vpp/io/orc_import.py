@@ -703,7 +703,7 @@ def import_certificate(record: dict, out_path, source: str | None = None,
 
     try:
         boat_dict, estimates = certificate_to_boat_dict(record)
-    except (ArithmeticError, ValueError) as e:
+    except (ArithmeticError, ValueError, TypeError) as e:  # TypeError: a complex root of a negative size
         if isinstance(e, InputError):
             raise
         raise InputError(f"the certificate's sizes are inconsistent: no boat can be estimated from them ({e})",

@@ -268,6 +268,8 @@ def _fmt_value(v: Any) -> str:
     return f"{v:g}"
 
 
+#: longest variant folder name [characters]: a file system allows 255 bytes, less the polar files' suffixes
+MAX_FOLDER_NAME = 200
 #: most variants one batch file may hold (a sweep is counted before it is built); validating takes ~6 ms each
 MAX_VARIANTS = 20_000
 
@@ -364,6 +366,10 @@ def load_variants(path, progress: Callable[[int, int], None] | None = None) -> B
         if progress is not None:
             progress(k, len(candidates))
         folder = slug(name)
+        if len(folder) > MAX_FOLDER_NAME:
+            invalid.append(InvalidVariant(name[:60], f"variant {name[:60]!r}...: the name is {len(name)} characters; "
+                                          f"its folder name may have at most {MAX_FOLDER_NAME}"))
+            continue
         if folder in seen:
             other = seen[folder]
             why = "is used twice" if other == name else f"has the same folder name {folder!r} as {other!r}"
