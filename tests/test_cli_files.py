@@ -213,3 +213,21 @@ def test_batch_on_a_full_disk_names_the_file_and_keeps_the_old_variant(tmp_path,
     msg = one_line(run(*args, "--format", "csv,table,json", "--tws", "12"))
     assert str(out / "base" / "base.txt") in msg
     assert snapshot(out / "base") == old
+
+
+def test_every_certificate_of_the_orc_reference_set_is_inside_the_size_ranges():
+    """The import's size ranges refuse wrong values (True, 1e308), never a certified boat."""
+    from vpp.errors import InputError
+    from vpp.io.orc_import import _certificate_sizes
+
+    ref = ROOT.parent / "shared" / "reference" / "orc" / "orc_2025_dev.json"
+    if not ref.is_file():
+        pytest.skip(f"{ref} is absent (the shared reference data)")
+    records = json.loads(ref.read_text())
+    refused = []
+    for r in records:
+        try:
+            _certificate_sizes(r)
+        except InputError as e:
+            refused.append(f"{r.get('sailnumber')}: {e}")
+    assert len(records) > 1000 and refused == []
