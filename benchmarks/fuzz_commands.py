@@ -401,11 +401,12 @@ def option_case(rng: random.Random, w: World, main: click.Group, certs: list[dic
     (w.root / "user" / "v.yaml").write_text(f"base: {w.boat}\nvariants:\n  - name: base\n")
     (w.root / "user" / "s.yaml").write_text(yaml.safe_dump(STUDY | {"boat": str(w.boat)}))
     (w.root / "user" / "c.json").write_text(json.dumps(certs[0]))
-    name = rng.choice(sorted(main.commands))
+    name, first = rng.choice(sorted(all_options(main)))  # every (command, option) pair equally often
     cmd = main.commands[name]
     args, outs = _command_args(name, w)
-    opts = [p for p in cmd.params if isinstance(p, click.Option) and p.name not in ("help",)]
-    chosen = rng.sample(opts, min(len(opts), rng.randint(1, 3)))
+    opts = [p for p in cmd.params if isinstance(p, click.Option) and p.name != "help"]
+    chosen = [next(p for p in opts if p.opts[0] == first)]
+    chosen += rng.sample([p for p in opts if p is not chosen[0]], min(len(opts) - 1, rng.randint(0, 2)))
     extra = [x for o in chosen for x in option_value(rng, o, w)]
     outs = outs + [Path(x) for x in extra if isinstance(x, str) and x.startswith(str(w.root))]
     return [name, *args, *extra], outs + [w.out]
@@ -580,7 +581,8 @@ def main_(argv=None):
     print(f"tracebacks {totals['traceback']}, bad refusals {totals['bad_refusal']}, user files lost "
           f"{totals['lost'] + totals['changed']}, written outside the outputs {totals['written']}, "
           f"temporaries left {totals['temporary']}")
-    print(f"options exercised: {len(seen & every)} of {len(every)} (command, option) pairs")
+    print(f"options exercised: {len(seen & every)} of {len(every)} (command, option) pairs"
+          + (f"; not reached: {', '.join(' '.join(p) for p in sorted(every - seen))}" if every - seen else ""))
     if a.signals:
         print("Ctrl-C:")
         print("\n".join(signals_report()))
