@@ -524,6 +524,8 @@ def time_interrupt(cmd: list[str], group: bool, cwd: Path) -> tuple[float, int, 
         time.sleep(0.1)
         kids = proc.children(recursive=True)
     time.sleep(0.5)
+    if p.poll() is not None:
+        return float("nan"), p.returncode, 0  # finished before the signal: nothing measured
     kids = proc.children(recursive=True)
     t0 = time.perf_counter()
     (os.killpg if group else os.kill)(p.pid, signal.SIGINT)
@@ -541,7 +543,8 @@ def time_interrupt(cmd: list[str], group: bool, cwd: Path) -> tuple[float, int, 
 
 def signals_report() -> list[str]:
     vpp = [sys.executable, "-m", "vpp.cli"]
-    big = ["--tws", "4:24:1", "--twa", "30:180:2"]
+    big = ["--tws", "1:60:0.5", "--twa", "25:180:1", "--no-compile"]  # minutes of solving, cache or not
+    per_variant = ["--tws", "1:60:1", "--twa", "25:180:2", "--no-compile"]  # four of them below the grid limit
     lines = []
     with tempfile.TemporaryDirectory() as tmp:
         t = Path(tmp)
@@ -549,7 +552,7 @@ def signals_report() -> list[str]:
         for label, cmd, group in (
                 ("polar --jobs 1, SIGINT", [*vpp, "polar", str(YD41), *big, "--jobs", "1", "--out", "p1"], False),
                 ("polar --jobs 2, group SIGINT", [*vpp, "polar", str(YD41), *big, "--jobs", "2", "--out", "p2"], True),
-                ("batch --jobs 2, group SIGINT", [*vpp, "batch", "v.yaml", *big, "--jobs", "2", "--out", "b"], True)):
+                ("batch --jobs 2, group SIGINT", [*vpp, "batch", "v.yaml", *per_variant, "--jobs", "2", "--out", "b"], True)):
             dt, code, alive = time_interrupt(cmd, group, t)
             lines.append(f"  {label}: stopped {dt:.2f} s after the signal, exit {code}, {alive} process(es) left")
     return lines

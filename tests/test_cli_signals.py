@@ -2,7 +2,8 @@
 no partial output, and exits 130 — to the command's process alone, or to its whole process group
 (what a terminal's Ctrl-C sends).
 
-Each command gets a grid large enough to be still solving when the signal arrives; the 60 s
+Each command gets a grid large enough to be still solving when the signal arrives (solved without
+compiled libraries, so a warm library cache cannot finish it first); the 60 s
 limits below only keep a broken handler from hanging the suite (how fast it stops is measured by
 ``benchmarks/fuzz_inputs.py --signals``).
 """
@@ -25,7 +26,10 @@ psutil = pytest.importorskip("psutil")
 ROOT = Path(__file__).resolve().parents[1]
 YD41 = str(ROOT / "configs" / "yd41.yaml")
 VPP = [sys.executable, "-m", "vpp.cli"]
-BIG = ["--tws", "4:24:1", "--twa", "30:180:2"]
+#: ~55,000 points x sail sets in CasADi's virtual machine: minutes of solving, whatever the library cache holds
+BIG = ["--tws", "1:60:0.5", "--twa", "25:180:1", "--no-compile"]
+#: the same for each of a batch's four variants, below the grid limit in all
+BATCH = ["--tws", "1:60:1", "--twa", "25:180:2", "--no-compile"]
 
 
 def interrupt(cmd, cwd, group: bool):
@@ -75,7 +79,7 @@ def test_group_ctrl_c_stops_a_batch_and_leaves_only_whole_variants(tmp_path):
     spec = tmp_path / "v.yaml"
     spec.write_text(f"base: {YD41}\nsweep:\n  rig.P: [16.0, 16.4, 16.8, 17.2]\n")
     out = tmp_path / "o"
-    code, err, alive = interrupt([*VPP, "batch", str(spec), *BIG, "--jobs", "2", "--out", str(out)], tmp_path,
+    code, err, alive = interrupt([*VPP, "batch", str(spec), *BATCH, "--jobs", "2", "--out", str(out)], tmp_path,
                                  group=True)
     assert code == EXIT_INTERRUPTED, err
     assert err.strip().splitlines()[-1] == "aborted" and "Traceback" not in err
