@@ -14,7 +14,8 @@ Kinds (``--n`` cases in all, spread over them in the proportions of :data:`SHARE
   folder of existing boat files, with or without ``--force``;
 - ``option``: one to three options of any command (every option of every command is listed from
   the click commands themselves) given a hostile value for its type: ``nan``, ``inf``, ``1e308``,
-  ``-1``, text, empty, ``/dev/zero``, a folder, a path through a file, the same path twice...
+  ``-1``, text, empty, a FIFO (standing for ``/dev/null``: an output path must never replace a
+  device, and the harness runs no risk of replacing the real one), a folder, a path through a file...
 
 Each case runs in a fresh folder holding the user's files (boat file, an existing boat file at the
 import's ``-o``, an existing polar set in the output folder, a folder of imported boats). A case
@@ -48,6 +49,7 @@ import os
 import random
 import re
 import signal
+import stat
 import subprocess
 import sys
 import tempfile
@@ -104,6 +106,8 @@ class World:
             (self.boats / name).write_text("# a boat the user edited\n")
         self.pol = root / "user" / "old.pol"
         self.pol.write_text("old export\n")
+        self.fifo = root / "user" / "pipe"  # stands for /dev/null and other non-files: never to be replaced
+        os.mkfifo(self.fifo)
 
 
 def snapshot(root: Path) -> dict[str, str]:
@@ -122,7 +126,7 @@ def judge(before, after, root: Path, targets: list[Path], code: int) -> list[str
         return any(t == "." or name == t or name.startswith(t.rstrip("/") + "/") for t in rel)
 
     done = code in (0, 3)
-    problems = []
+    problems = [] if stat.S_ISFIFO(os.lstat(root / "user" / "pipe").st_mode) else ["lost user/pipe (a FIFO)"]
     for name, digest in before.items():
         if after.get(name) != digest and not (done and under(name)):
             problems.append(f"lost {name}" if name not in after else f"changed {name} (exit {code})")
@@ -367,7 +371,7 @@ def option_value(rng: random.Random, opt: click.Option, w: World) -> list[str]:
     if isinstance(t, click.Choice):
         return [opt.opts[0], rng.choice(list(t.choices) + ["", "x", "JONSWAP"])]
     if isinstance(t, click.Path):
-        return [opt.opts[0], str(rng.choice([w.out / "o", "", "/", "/dev/zero", "/dev/null", w.boat, w.root,
+        return [opt.opts[0], str(rng.choice([w.out / "o", "", "/", w.fifo, w.fifo, w.boat, w.root,
                                              w.boat / "sub", w.out / "YD-41.csv", w.root / "user" / "a.png",
                                              "/proc/version/x", "x" * 300]))]
     if isinstance(t, click.types.IntParamType | click.IntRange):

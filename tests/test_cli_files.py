@@ -231,3 +231,22 @@ def test_every_certificate_of_the_orc_reference_set_is_inside_the_size_ranges():
         except InputError as e:
             refused.append(f"{r.get('sailnumber')}: {e}")
     assert len(records) > 1000 and refused == []
+
+
+def test_an_output_never_replaces_a_fifo_or_device(tmp_path):
+    """A rename onto ``/dev/null`` puts a regular file in its place (for root); a FIFO here stands
+    for it, so that a broken check cannot break the machine."""
+    from vpp.io.atomic import atomic_write_text
+    from vpp.io.polar_io import write_csv
+
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    with pytest.raises(OSError) as e:
+        atomic_write_text(fifo, "x")
+    assert str(fifo) in str(e.value) and "regular file" in str(e.value)
+    polar_csv = write_csv(_stub_polar(6.0), tmp_path / "p.csv")
+    assert "regular file" in one_line(run("export", polar_csv, "-o", fifo, "--format", "qtvlm"))
+    cert = tmp_path / "c.json"
+    cert.write_text(json.dumps(_record()))
+    assert "regular file" in one_line(run("import-orc", cert, "-o", fifo))
+    assert os.path.exists(fifo) and not fifo.is_file()  # still the FIFO

@@ -92,6 +92,8 @@ def check_output_file(path, option: str) -> Path:
             pass
     except OSError as e:
         raise InputError(f"{option} = {path}: cannot write to folder {folder} ({e.strerror or e})") from None
+    if p.exists() and not p.is_file():
+        raise InputError(f"{option} = {path}: is not a regular file (a device, FIFO or socket); give a file name")
     if p.exists() and not os.access(p, os.W_OK):
         raise InputError(f"{option} = {path}: the existing file is not writable")
     return p

@@ -16,7 +16,9 @@ from __future__ import annotations
 
 import contextlib
 import contextvars
+import errno
 import os
+import stat
 import tempfile
 from pathlib import Path
 
@@ -54,6 +56,7 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     folder = dest.parent if str(dest.parent) else Path(".")
     if not folder.is_dir():
         raise FileNotFoundError(2, f"cannot write: folder {folder} does not exist", str(dest))
+    check_replaceable(dest)
     try:
         tmp = _temporary(dest, folder)
         try:
@@ -70,6 +73,20 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
             raise
         raise OSError(e.errno, e.strerror or str(e), str(dest)) from None
     return dest
+
+
+def check_replaceable(dest: Path) -> None:
+    """Refuse to replace anything but a regular file (or nothing): a rename onto ``/dev/null``, a
+    FIFO or a socket would put a regular file in its place (for root, in ``/dev`` too)."""
+    try:
+        st = os.stat(dest)
+    except FileNotFoundError:
+        return
+    except OSError as e:
+        raise OSError(e.errno, e.strerror or str(e), str(dest)) from None
+    if not stat.S_ISREG(st.st_mode):
+        what = "a folder" if stat.S_ISDIR(st.st_mode) else "not a regular file (a device, FIFO or socket)"
+        raise OSError(errno.EEXIST, f"is {what}; an output replaces only a regular file", str(dest))
 
 
 def _temporary(dest: Path, folder: Path) -> str:
@@ -105,6 +122,7 @@ def reserve(path: str | os.PathLike[str]) -> Path:
     """Inside :func:`all_or_nothing`: a temporary file that another writer (a process) may fill
     and that becomes ``path`` at the end of the block. Outside: ``path`` itself."""
     dest = Path(path)
+    check_replaceable(dest)
     stage = _STAGE.get()
     if stage is None:
         return dest
