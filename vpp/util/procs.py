@@ -86,6 +86,7 @@ def folder_lock(folder, what: str = "batch"):
 EXIT_INTERRUPTED = 130
 _critical = 0
 _pending: list[int] = []
+_cleanup: tuple = ()  #: what the handler runs before exiting (set by stop_on_interrupt)
 
 
 def descendants(pid: int | None = None) -> list[int]:
@@ -148,9 +149,6 @@ def stop_on_interrupt(cleanup=()) -> None:
     global _cleanup
     _cleanup = tuple(cleanup)
     signal.signal(signal.SIGINT, handler)
-
-
-_cleanup: tuple = ()
 
 
 def _abort(signum: int) -> None:
