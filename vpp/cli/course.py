@@ -22,18 +22,11 @@ def _hms(seconds: float) -> str:
 
 
 def _load_course(path: str):
-    import yaml
-
-    from vpp.errors import read_input_file
+    """A course file, through the same YAML 1.2 reader and limits as every user file."""
+    from vpp.config.load import read_yaml
     from vpp.studies.allowances import course_from_dict
 
-    _, text = read_input_file(Path(path), "course file")
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        raise InputError(f"YAML syntax error{where}", source=path) from None
+    data, _ = read_yaml(path, "course file")
     try:
         return course_from_dict(data, source=path)
     except ValueError as e:
@@ -60,13 +53,12 @@ def _courses(names):
 
 def _polar_grid(boat_file, tws, twa_text, jobs, quiet, waves_cli):
     """The boat's polar as a PolarGrid: read from a polar CSV, or solved from a boat file."""
-    from vpp.io.polar_table import PolarFormatError, PolarGrid, read_polar_csv
+    from vpp.cli.support import read_polar_input
+    from vpp.io.polar_table import PolarFormatError, PolarGrid
 
     if boat_file.lower().endswith(".csv"):
         try:
-            return PolarGrid.from_dataframe(read_polar_csv(boat_file)), Path(boat_file).stem
-        except FileNotFoundError:
-            raise InputError(f"file not found: {boat_file}") from None
+            return PolarGrid.from_dataframe(read_polar_input(boat_file)), Path(boat_file).stem
         except PolarFormatError as e:
             raise InputError(str(e)) from None
     from vpp.cli.options import parse_grid

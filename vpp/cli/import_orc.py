@@ -4,8 +4,11 @@ from __future__ import annotations
 
 import click
 
-from vpp.cli.support import check_output_file, reporting_errors
+from vpp.cli.support import check_output_file, reporting_errors, require_path
 from vpp.errors import InputError
+
+#: the multi-import's table of what was estimated for each boat, in the output folder
+SUMMARY_NAME = "import_summary.csv"
 
 
 @click.command("import-orc")
@@ -18,9 +21,11 @@ from vpp.errors import InputError
                                            "(with -o DIR/).")
 @click.option("-o", "--out", "out_path", required=True, type=click.Path(),
               help="Boat file to write (YAML), or a folder (ending in / or existing) for many records.")
+@click.option("--force", is_flag=True, help="With -o DIR/: replace boat files (and import_summary.csv) already "
+                                           "in DIR. Without it an existing file there is an error.")
 @click.option("--quiet", is_flag=True, help="No progress output.")
 @reporting_errors
-def import_orc(cert_file, sailnumber, boat_name, all_records, type_regex, out_path, quiet):
+def import_orc(cert_file, sailnumber, boat_name, all_records, type_regex, out_path, force, quiet):
     """Turn ORC certificate records in CERT_FILE into boat files.
 
     Sizes, sail areas, crew weight and wetted surface come from the certificate; everything else is
@@ -33,12 +38,13 @@ def import_orc(cert_file, sailnumber, boat_name, all_records, type_regex, out_pa
 
     from vpp.io.orc_import import CERTIFICATE_LAYOUTS, read_certificate_file
 
+    require_path(out_path, "-o")
     out = Path(out_path)
     many = all_records or type_regex is not None or out_path.endswith(("/", "\\")) or out.is_dir()
     records, layout = read_certificate_file(cert_file)
     found = f"{cert_file}: {len(records)} certificate(s), {CERTIFICATE_LAYOUTS[layout]}"
     if many:
-        _import_many(records, cert_file, out, sailnumber, type_regex, all_records, quiet)
+        _import_many(records, cert_file, out, sailnumber, type_regex, all_records, quiet, force)
     else:
         _import_one(records, cert_file, out_path, sailnumber, boat_name)
     click.echo(f"read {found}")  # after the work: an error stays the command's one line
@@ -58,11 +64,11 @@ def _import_one(records, cert_file, out_path, sailnumber, boat_name):
         click.echo(f"warning: {w}", err=True)
 
 
-def _import_many(records, cert_file, out, sailnumber, type_regex, all_records, quiet):
+def _import_many(records, cert_file, out, sailnumber, type_regex, all_records, quiet, force=False):
     import pandas as pd
 
     from vpp.io.atomic import atomic_write_text
-    from vpp.io.orc_import import filter_records, import_many
+    from vpp.io.orc_import import filter_records, import_many, record_file_names
     from vpp.util.progress import progress_callback
 
     if not (all_records or type_regex or sailnumber):
@@ -70,6 +76,10 @@ def _import_many(records, cert_file, out, sailnumber, type_regex, all_records, q
     chosen = filter_records(records, type_regex=type_regex, sailnumber_regex=sailnumber)
     if not chosen:
         raise InputError(f"no certificate in {cert_file} matches --type {type_regex!r} --sailnumber {sailnumber!r}")
+    existing = [n for n in [*record_file_names(chosen), SUMMARY_NAME] if (out / n).exists()]
+    if existing and not force:
+        raise InputError(f"-o {out}: {len(existing)} of the files to write exist already ({existing[0]}"
+                         f"{', ...' if len(existing) > 1 else ''}); use --force to replace them, or another folder")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:
@@ -77,7 +87,7 @@ def _import_many(records, cert_file, out, sailnumber, type_regex, all_records, q
     rows, errors = import_many(chosen, out, source=str(cert_file),
                                progress=progress_callback(quiet, "importing", "certificates"))
     table = pd.DataFrame(rows)
-    summary = atomic_write_text(out / "import_summary.csv", table.to_csv(index=False, float_format="%.4g"))
+    summary = atomic_write_text(out / SUMMARY_NAME, table.to_csv(index=False, float_format="%.4g"))
     click.echo(f"wrote {len(rows)} boat files to {out} ({len(errors)} failed) and {summary}")
     if len(table):
         warned = int((table["dsyhs_warnings"] > 0).sum())

@@ -2,25 +2,28 @@
 
 from __future__ import annotations
 
+import os
+
 import click
 
+from vpp.cli.options import FINITE
 from vpp.cli.support import check_output_file, reporting_errors
 from vpp.errors import InputError
 
 
 @click.command()
 @click.argument("boat_file", type=click.Path(dir_okay=False))
-@click.option("--speed", required=True, type=float, help="Boat speed [kn].")
-@click.option("--hs", default=None, type=float, help="Significant wave height [m] (with --tp).")
-@click.option("--tp", default=None, type=float, help="Peak period [s] (with --hs).")
-@click.option("--tws", default=None, type=float,
+@click.option("--speed", required=True, type=FINITE, help="Boat speed [kn].")
+@click.option("--hs", default=None, type=FINITE, help="Significant wave height [m] (with --tp).")
+@click.option("--tp", default=None, type=FINITE, help="Peak period [s] (with --hs).")
+@click.option("--tws", default=None, type=FINITE,
               help="Instead of --hs/--tp: the fetch-limited wind sea of this true wind speed [kn].")
-@click.option("--fetch", default=30.0, show_default=True, type=float, help="Fetch for --tws [km].")
-@click.option("--heading", default=180.0, show_default=True, type=float,
+@click.option("--fetch", default=30.0, show_default=True, type=FINITE, help="Fetch for --tws [km].")
+@click.option("--heading", default=180.0, show_default=True, type=FINITE,
               help="Wave heading relative to the track [deg] (180 = head seas, 0 = following).")
 @click.option("--spectrum", default="jonswap", show_default=True,
               type=click.Choice(["pierson-moskowitz", "bretschneider", "ittc", "ittc-1", "jonswap"]))
-@click.option("--gamma", default=3.3, show_default=True, type=float, help="JONSWAP peak enhancement.")
+@click.option("--gamma", default=3.3, show_default=True, type=FINITE, help="JONSWAP peak enhancement.")
 @click.option("--plot", "plot_path", default=None, type=click.Path(dir_okay=False),
               help="Write a PNG of the response operators and spectrum x operator.")
 @click.option("--table", "table_path", default=None, type=click.Path(dir_okay=False),
@@ -45,8 +48,10 @@ def waves(boat_file, speed, hs, tp, tws, fetch, heading, spectrum, gamma, plot_p
         if not lo <= v <= hi:
             raise InputError(f"{name} = {v:g} {unit}: must be between {lo:g} and {hi:g} {unit}".rstrip())
     for option, path in (("--table", table_path), ("--plot", plot_path)):
-        if path:
+        if path is not None:
             check_output_file(path, option)
+    if plot_path and table_path and os.path.realpath(plot_path) == os.path.realpath(table_path):
+        raise InputError(f"--plot and --table are the same file ({plot_path}); the plot would replace the table")
     boat = load_boat(boat_file)
     sea = (sea_state_for_wind(tws * KNOT, fetch * 1e3, spectrum, gamma) if tws is not None
            else SeaState(hs, tp, spectrum, gamma))

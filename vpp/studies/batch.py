@@ -268,11 +268,22 @@ def _fmt_value(v: Any) -> str:
     return f"{v:g}"
 
 
+#: longest variant folder name [characters]: a file system allows 255 bytes, less the polar files' suffixes
+MAX_FOLDER_NAME = 200
+#: most variants one batch file may hold (a sweep is counted before it is built); validating takes ~6 ms each
+MAX_VARIANTS = 20_000
+
+
 def sweep_variants(sweep: dict[str, list]) -> list[tuple[str, dict[str, Any]]]:
     """The product of the sweep lists: ``[(name, overrides), ...]``, the last path varying fastest."""
     paths = list(sweep)
     if not paths:
         return []
+    n = math.prod(len(sweep[p]) for p in paths)
+    if n > MAX_VARIANTS:
+        sizes = " x ".join(str(len(sweep[p])) for p in paths)
+        raise InputError(f"sweep: {sizes} = {n:,} variants; at most {MAX_VARIANTS:,} (split the sweep into "
+                         "several files)", field="sweep")
     out = []
     for combo in itertools.product(*(sweep[p] for p in paths)):
         ov = dict(zip(paths, combo))
@@ -294,15 +305,16 @@ def validate_variant(name: str, overrides: dict[str, Any], base: dict) -> Varian
     return Variant(name, dict(overrides), data, res.boat, res.warnings)
 
 
-def load_variants(path) -> BatchSpec:
-    """Read a variants file, load its base boat file and validate every variant.
+def load_variants(path, progress: Callable[[int, int], None] | None = None) -> BatchSpec:
+    """Read a variants file, load its base boat file and validate every variant (``progress(done,
+    total)`` is called before each).
 
     File-level problems (unreadable file, unknown top-level key, missing or invalid base) raise
     :class:`InputError`; a bad variant is collected in :attr:`BatchSpec.invalid` and the others
     are kept.
     """
     src = Path(path)
-    doc, _ = read_yaml(src)
+    doc, _ = read_yaml(src, "batch file")
     unknown = [k for k in doc if k not in _TOP_KEYS]
     if unknown:
         near = difflib.get_close_matches(str(unknown[0]), _TOP_KEYS, n=1)
@@ -343,12 +355,21 @@ def load_variants(path) -> BatchSpec:
                                                  "dotted path: value"))
         else:
             candidates.append((label, ov))
-    candidates += sweep_variants(sweep)
+    try:
+        candidates += sweep_variants(sweep)
+    except InputError as e:
+        raise InputError(str(e), source=str(src), field="sweep") from None
 
     variants: list[Variant] = []
     seen: dict[str, str] = {}
-    for name, ov in candidates:
+    for k, (name, ov) in enumerate(candidates):
+        if progress is not None:
+            progress(k, len(candidates))
         folder = slug(name)
+        if len(folder) > MAX_FOLDER_NAME:
+            invalid.append(InvalidVariant(name[:60], f"variant {name[:60]!r}...: the name is {len(name)} characters; "
+                                          f"its folder name may have at most {MAX_FOLDER_NAME}"))
+            continue
         if folder in seen:
             other = seen[folder]
             why = "is used twice" if other == name else f"has the same folder name {folder!r} as {other!r}"
@@ -833,9 +854,11 @@ def _store(out: Path, v: Variant, key: str, polar: Polar, formats: Sequence[str]
     folder = out / v.folder
     polar.boat_name = f"{v.boat.name} [{v.name}]"
     polar.meta = dict(polar.meta) | {"variant": v.name, "overrides": v.overrides, "cache_key": key}
-    files = write_polar(polar, folder, formats, stem=v.folder) if formats else []
-    folder.mkdir(parents=True, exist_ok=True)
+    if out.resolve() not in folder.resolve().parents:  # slug() gives one component; this keeps it so
+        raise InputError(f"variant {v.name!r}: its folder {folder} is not inside {out}")
     boat_sha = hashlib.sha256(canonical_json(boat_content(v.data)).encode()).hexdigest()
+    files = write_polar(polar, folder, formats, stem=v.folder) if formats else []  # all new or all old
+    folder.mkdir(parents=True, exist_ok=True)
     write_result(folder, v.name, key, v.overrides, polar, files, boat_sha256=boat_sha)
     return VariantResult(v.name, key, v.overrides, polar.table, polar.meta, [p.name for p in files])
 
