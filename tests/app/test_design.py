@@ -39,22 +39,25 @@ def test_a_value_outside_the_range_names_the_slider_the_value_and_the_range():
             check_value(p, bad)
 
 
-def test_overrides_leave_out_the_files_values_and_move_the_volume_with_the_displacement():
+def test_overrides_leave_out_the_files_values():
     sl = sliders_for(YD41)
     assert overrides(sl, {"rig.P": 16.6}) == {}
     assert overrides(sl, {"rig.P": 17.0, "keel.span": 1.9}) == {"rig.P": 17.0}
-    assert overrides(sl, {"hull.displacement": 7000}) == {"hull.displacement": 7000.0, "hull.volume": None}
+    assert overrides(sl, {"hull.displacement": 7000}) == {"hull.displacement": 7000.0}
     with pytest.raises(InputError, match=r"'hull.volume': not a slider of this boat"):
         overrides(sl, {"hull.volume": 6.0})
 
 
-def test_a_heavier_design_is_refused_by_no_loader_check_and_displaces_more(design):
+def test_a_heavier_design_is_refused_by_no_loader_check_and_sinks_in_parallel(design):
     _, ov, boat = design.design({"hull.displacement": 7000})
-    # the loader derived the canoe body from the mass: rho (Vc + appendages) = 7000 kg, so Vc grew by
-    # 500 kg / 1025 kg/m^3 from that of 6500 kg
+    # the canoe body carries the added 500 kg: Vc grows by 500 kg / 1025 kg/m^3 from that of 6500 kg,
+    # and it floats deeper by about dV / Awp (Awp = Cwp LWL BWL, the YD-41's ~0.7 x 11.9 x 3.18 m)
     _, _, base = design.design({})
     assert boat.hull.displacement == pytest.approx(7000)
-    assert boat.hull.volume - base.hull.volume == pytest.approx(500 / 1025, rel=0.05)
+    assert boat.hull.volume - base.hull.volume == pytest.approx(500 / 1025, rel=1e-3)
+    sink = boat.hull.tc - base.hull.tc
+    assert 0.6 * (500 / 1025) / (11.9 * 3.18) < sink < 1.0 * (500 / 1025) / (11.9 * 3.18) / 0.6
+    assert ov["hull.displacement"] == 7000.0 and "hull.volume" in ov
 
 
 def test_a_design_the_loader_refuses_is_one_line_naming_the_field(design):
@@ -81,11 +84,13 @@ def test_the_polar_figures_are_those_of_vpp_polar_on_the_edited_file(design, tmp
         assert len(c["points"]) == len(rows)
 
 
-def test_more_crew_weight_makes_the_beat_no_slower(design):
+def test_more_crew_weight_costs_in_light_air_and_pays_where_stability_limits(design):
+    """168 kg more crew is 2.6 % more displacement and more righting moment: in 6 kn, where the boat
+    sails nearly upright, the weight costs (more resistance); in 20 kn, where heel limits the drive,
+    the righting moment pays."""
     base, heavy = design.result({}), design.result({"stability.crew_mass": 1050})
-    for b, h in zip(base["curves"], heavy["curves"]):
-        assert h["beat"]["vmg"] >= b["beat"]["vmg"] - 1e-6
-    assert heavy["curves"][-1]["beat"]["vmg"] > base["curves"][-1]["beat"]["vmg"]  # 20 kn: stability-limited
+    assert heavy["curves"][0]["beat"]["vmg"] < base["curves"][0]["beat"]["vmg"]  # 6 kn
+    assert heavy["curves"][-1]["beat"]["vmg"] > base["curves"][-1]["beat"]["vmg"]  # 20 kn
 
 
 def test_a_design_is_solved_once_and_downloaded_as_drawn(design):

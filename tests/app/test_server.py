@@ -62,7 +62,8 @@ def test_a_download_is_a_file(client):
     r = client.post("/api/export", json={"design": 1, "values": {}, "format": "opencpn"})
     assert r.status_code == 200
     assert r.headers["content-disposition"] == 'attachment; filename="YD-41.opencpn.csv"'
-    assert r.content.splitlines()[0].startswith(b"TWA\\TWS")
+    lines = r.content.splitlines()  # the description line (where the cells came from), then the grid
+    assert lines[0].startswith(b"vpp ") and lines[1].startswith(b"TWA\\TWS")
 
 
 def test_an_unexpected_failure_is_a_500_with_its_line(client, design, monkeypatch):

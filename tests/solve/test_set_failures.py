@@ -101,7 +101,8 @@ def test_the_tws_homotopy_reaches_the_points_own_answer(yd41):
     from vpp.util.units import DEG, KNOT
 
     ref = vpp.solve_polar(yd41, sail_sets=["A2"], **KW).table.set_index("twa_deg")["boat_speed_kn"]
-    lbx, ubx = bounds(yd41, 150 * DEG, 150 * DEG)
-    s, n = tws_homotopy(_equilibrium(yd41, "A2"), 12 * KNOT, (1.0, 0.0), lbx, ubx, 150 * DEG, (0.0, 1.0))
+    eq = _equilibrium(yd41, "A2")
+    lbx, ubx = bounds(eq.boat, 150 * DEG, 150 * DEG)  # the crew's fore-aft range the model allows, as the sweep
+    s, n = tws_homotopy(eq, 12 * KNOT, (1.0, 0.0), lbx, ubx, 150 * DEG, (0.0, 1.0))
     assert s.success and n >= len(HOMOTOPY_STEPS)
     assert s.x[0] / KNOT == pytest.approx(ref.loc[150.0], abs=1e-4)

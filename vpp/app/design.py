@@ -22,7 +22,7 @@ from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
 
-from vpp.app.sliders import LINKED_NONE, Slider, overrides, sliders_for
+from vpp.app.sliders import Slider, overrides, sliders_for
 from vpp.errors import InputError
 
 #: polars kept for downloads and the base overlay
@@ -70,15 +70,17 @@ class Design:
         """(key, overrides, boat) of the slider ``values``; :class:`InputError` for a bad value or a
         design the loader refuses (the message names the field)."""
         from vpp.studies.batch import canonical_json, validate_variant
+        from vpp.studies.sensitivity import linked_overrides
 
         ov = overrides(self.sliders, values or {})
         if not ov:
             return "base", {}, self.base_boat
-        try:
-            v = validate_variant("design", ov, self.data)
+        try:  # a slider moves what it means with it, as the tornado's derivative does (LINKS)
+            full = linked_overrides(self.data, ov)
+            v = validate_variant("design", full, self.data)
         except InputError as e:
             raise InputError(str(e).removeprefix("variant 'design': "), field=e.field) from None
-        return canonical_json(ov), ov, v.boat
+        return canonical_json(ov), full, v.boat
 
     def solve(self, values: dict | None = None) -> Solved:
         """The polar of the design at slider ``values`` (kept: solved once per design)."""
@@ -132,18 +134,13 @@ class Design:
         """The tornado of the design at ``values``: :func:`vpp.sensitivity` of every slider's path, per
         1 % change, per TWS (beat and run VMG [kn], windward/leeward and circular-random allowance [s/NM]).
 
-        Where the displacement is a slider, the volume moves with it (:data:`LINKED_NONE`), as it does
-        on the slider; the tornado's polar is then that of the file without its volume (the loader
-        derives it from the mass) and is solved here."""
+        Each bar moves what its slider moves with it (:data:`vpp.studies.sensitivity.LINKS`), so a
+        bar is the derivative along the slider's own line."""
         from vpp import sensitivity
         from vpp.solve.compile import compile_policy
-        from vpp.studies.batch import apply_overrides, get_path, parse_path
 
         s = self.solve(values)
         data, polar = dict(s.data), s.polar
-        linked = [p for s_ in self.sliders for p in LINKED_NONE.get(s_.path, ())]
-        if any(get_path(data, parse_path(p)) is not None for p in linked):
-            data, polar = apply_overrides(data, {p: None for p in linked}), None
         with self.lock, compile_policy(self.compile_rule):
             sens = sensitivity(data, [sl.path for sl in self.sliders], self.tws, self.twa, per=0.01,
                                polar=polar, jobs=1)

@@ -32,11 +32,6 @@ CANDIDATES = (
     ("keel.span", "keel span", "m"), ("stability.crew_mass", "crew mass", "kg"),
 )
 
-#: a changed displacement moves the canoe-body volume with it: the loader then derives the volume from
-#: the mass (rho (Vc + appendages) = displacement) instead of refusing the pair as inconsistent
-LINKED_NONE = {"hull.displacement": ("hull.volume",)}
-
-
 @dataclass(frozen=True)
 class Slider:
     """One slider: the boat-file path, what the page shows, and its range (the file's value ± SPAN)."""
@@ -104,5 +99,4 @@ def overrides(sliders: tuple[Slider, ...], values: dict) -> dict:
         v = check_value(s, value)
         if v != s.base:
             out[path] = v
-            out.update({linked: None for linked in LINKED_NONE.get(path, ())})
     return out

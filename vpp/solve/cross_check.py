@@ -71,7 +71,10 @@ def _tws_key(seas: Mapping[float, tuple[float, float]], tws: float) -> float:
 
 def _ipopt_value(eq, boat: Boat, r, reported: Solution, tws: float, sea) -> float | None:
     """IPOPT's best physical speed (grid) or VMG (beat, run) [kn] at the row ``r`` from the cold starts
-    and from the reported ``x``; None where neither converges to a physical answer."""
+    and from the reported ``x``; None where neither converges to a physical answer. The bounds are
+    those of ``eq.boat``, the boat with the crew's fore-aft range its model allows (fixed: none), as
+    the polar solved it."""
+    boat = eq.boat
     if r["point"] == "grid":
         twa = r["twa_deg"] * DEG
         lbx, ubx = bounds(boat, twa, twa, coupled=eq.model.coupled)

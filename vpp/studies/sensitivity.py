@@ -234,6 +234,44 @@ LINKS = {
 }
 
 
+def linked_overrides(data: dict, values: dict[str, float]) -> dict[str, float]:
+    """Dotted-path overrides of the boat-file mapping ``data`` that set each path of ``values`` and
+    move what a designer means with it (:data:`LINKS`), exactly as :func:`sensitivity` perturbs a
+    parameter: a changed displacement sinks the canoe body in parallel (its volume, draft and form
+    follow), P or E scale a given main area, I, J or LPG given headsail areas; a path not in
+    :data:`LINKS` moves alone. ``values``: path -> new value, applied in order. Returns the paths of
+    ``values`` and every number the links moved, for :func:`vpp.studies.batch.apply_overrides`."""
+    import copy
+
+    from vpp.studies.batch import get_path, parse_path, set_path
+
+    new = copy.deepcopy(data)
+    for path, value in values.items():
+        tokens = parse_path(path)
+        old, before = copy.deepcopy(new), get_path(new, tokens)
+        set_path(new, tokens, float(value))
+        link = LINKS.get(path)
+        if link is not None and _is_number(before) and before != 0:
+            link[0](old, new, float(value) / float(before))
+    return {**_changed_numbers(data, new), **{p: float(v) for p, v in values.items()}}
+
+
+def _changed_numbers(old, new, prefix: str = "") -> dict[str, float]:
+    """Dotted paths (``a.b[0].c``) of the numbers in ``new`` that differ from, or are absent in, ``old``."""
+    if isinstance(new, dict):
+        items = ((f"{prefix}.{k}" if prefix else str(k), v, old.get(k) if isinstance(old, dict) else None)
+                 for k, v in new.items())
+    elif isinstance(new, list):
+        items = ((f"{prefix}[{i}]", v, old[i] if isinstance(old, list) and i < len(old) else None)
+                 for i, v in enumerate(new))
+    else:
+        return {prefix: float(new)} if _is_number(new) and new != old else {}
+    out: dict[str, float] = {}
+    for path, v, o in items:
+        out.update(_changed_numbers(o, v, path))
+    return out
+
+
 def linked_note(path: str) -> str | None:
     """One line saying what ``path`` moves with it (:data:`LINKS`), or None."""
     link = LINKS.get(path)
