@@ -28,12 +28,15 @@ SOLVED_NEW = """(key) => { const s = document.getElementById('polar').dataset;
   return s.key !== undefined && s.key !== key && document.getElementById('status').dataset.state === 'ready'; }"""
 
 
-def solve_yaml_with(tmp_path, section: str, key: str, value: float):
-    """The polar ``vpp polar`` gives for yd41.yaml with ``section.key = value`` written into the file."""
+def solve_yaml_with(tmp_path, section: str, key: str, value: float, main_area: float | None = None):
+    """The polar ``vpp polar`` gives for yd41.yaml with ``section.key = value`` (and the main's area,
+    where given) written into the file."""
     import vpp
 
     data = yaml.safe_load((ROOT / "configs" / "yd41.yaml").read_text())
     data[section][key] = value
+    if main_area is not None:
+        data["sails"]["main"]["area"] = main_area
     path = tmp_path / "moved.yaml"
     path.write_text(yaml.safe_dump(data))
     return vpp.solve_polar(vpp.load_boat(path), TWS, TWA).table
@@ -65,7 +68,8 @@ def test_moving_a_slider_redraws_the_polar_and_vmg_of_vpp_polar(page, tmp_path):
     latency = float(page.evaluate("document.getElementById('polar').dataset.latencyMs"))
     print(f"\nslider release -> new polar drawn: {latency:.0f} ms (rig.P = {value:.4f} m)")
 
-    expected = solve_yaml_with(tmp_path, "rig", "P", value)
+    # the P slider means a taller main: the file's 51.1 m2 = 0.5 P E (1 + roach) grows with P (16.6 m)
+    expected = solve_yaml_with(tmp_path, "rig", "P", value, main_area=51.1 * value / 16.6)
     ok = expected[expected["status"] == "ok"]
     plot = page.evaluate(PLOTTED, "current")
     drawn = by_key(plot["points"])
