@@ -8,7 +8,7 @@ STAMP  := $(VENV)/.installed
 CC_FOUND := $(shell command -v $${CC:-gcc} 2>/dev/null || command -v cc 2>/dev/null)
 COMPILE  := $(if $(CC_FOUND),--compile,--no-compile)
 
-.PHONY: test test-browser lint polar accuracy bench clean
+.PHONY: test test-browser docs-images lint polar accuracy bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -32,6 +32,13 @@ test-browser: $(STAMP)
 		DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium; }
 	$(BIN)/python -m pip install --quiet -e ".[app,app-test]"
 	VPP_REQUIRE_BROWSER=1 VPP_CHROMIUM="$$(command -v chromium)" MPLBACKEND=Agg $(BIN)/python -m pytest tests/app
+
+# the README's screenshots (docs/images/): the polar PNG of vpp polar, and the app in chromium
+docs-images: $(STAMP)
+	command -v chromium >/dev/null 2>&1 || { $(SUDO) apt-get update -qq && \
+		DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium; }
+	$(BIN)/python -m pip install --quiet -e ".[app,app-test]"
+	VPP_CHROMIUM="$$(command -v chromium)" MPLBACKEND=Agg $(BIN)/python docs/make_images.py
 
 polar: $(STAMP)
 	MPLBACKEND=Agg $(BIN)/vpp polar configs/yd41.yaml $(COMPILE)
