@@ -102,17 +102,18 @@ def audit_boat(args) -> list[dict]:
     for i in sorted(rng.choice(ok, size=min(k, len(ok)), replace=False).tolist()):
         r, sol = t.iloc[i], p.solutions[i]
         eq = sweep._equilibrium(boat, r["sail_set"])
+        placed = eq.boat  # the crew's fore-aft range the model allows (fixed: none), as the polar solved it
         tws_ms = r["tws_kn"] * KNOT
         if r["point"] == "grid":
-            lbx, ubx = bounds(boat, r["twa_deg"] * DEG, r["twa_deg"] * DEG, coupled=eq.model.coupled)
+            lbx, ubx = bounds(placed, r["twa_deg"] * DEG, r["twa_deg"] * DEG, coupled=eq.model.coupled)
             w = (1.0, 0.0)
         else:
             w = next(o[2] for o in OPTIMA if o[0] == r["point"])
             _, _, lbx, ubx = optimum_bounds(eq, next(o[1] for o in OPTIMA if o[0] == r["point"]))
         reported = objective(sol, w)
         t0 = time.perf_counter()
-        trials = [(x0, lbx, ubx, "random") for x0 in _random_starts(boat, lbx, ubx, starts, rng)]
-        trials += [(x0, lo, hi, "depower") for x0, lo, hi in _depowering_grid(boat, lbx, ubx, sol.x)]
+        trials = [(x0, lbx, ubx, "random") for x0 in _random_starts(placed, lbx, ubx, starts, rng)]
+        trials += [(x0, lo, hi, "depower") for x0, lo, hi in _depowering_grid(placed, lbx, ubx, sol.x)]
         best, how, solved = reported, "reported", 0
         for x0, lo, hi, kind in trials:
             s = solve_point(eq, tws_ms, w, lo, hi, x0)
