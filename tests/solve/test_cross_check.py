@@ -40,7 +40,7 @@ def test_a_falsified_answer_is_found_with_its_size(yd41, polar):
     i = int((table["point"] == "grid").idxmax())
     table.loc[i, "boat_speed_kn"] *= 0.98
     seas = {t * 0.514444: (0.0, 1.0) for t in KW["tws"]}
-    c = cross_check(yd41, table, polar.solutions, 100, sx_equilibrium(yd41, None, None), seas)
+    c = cross_check(table, polar.solutions, 100, sx_equilibrium(yd41, None, None), seas)
     assert c["max_difference_pct"] == pytest.approx(100 * 0.02 / 0.98, rel=1e-3)
     assert c["worst"]["twa_deg"] == pytest.approx(table.loc[i, "twa_deg"]) and c["beaten"] == 1
 
@@ -48,8 +48,8 @@ def test_a_falsified_answer_is_found_with_its_size(yd41, polar):
 def test_the_sample_is_seeded_and_at_most_n(yd41, polar):
     seas = {t * 0.514444: (0.0, 1.0) for t in KW["tws"]}
     eq = sx_equilibrium(yd41, None, None)
-    a = cross_check(yd41, polar.table, polar.solutions, 2, eq, seas)
-    b = cross_check(yd41, polar.table, polar.solutions, 2, eq, seas)
+    a = cross_check(polar.table, polar.solutions, 2, eq, seas)
+    b = cross_check(polar.table, polar.solutions, 2, eq, seas)
     assert a["points"] == 2 and a["worst"] == b["worst"]
 
 

@@ -52,7 +52,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from vpp.io.polar_table import PolarFormatError, PolarGrid
-from vpp.util.pchip import interval, pchip_slopes
+from vpp.util.pchip import hermite, pchip_slopes
 
 #: smallest TWA of the 5 deg rows [deg]
 FIRST_TWA = 30.0
@@ -104,12 +104,7 @@ def _curve(a: np.ndarray, v: np.ndarray, optimum: np.ndarray, x: np.ndarray) -> 
         return np.full(x.shape, v[0])
     d = pchip_slopes(a, v)
     d[optimum] = v[optimum] * np.tan(np.radians(a[optimum])) * np.pi / 180.0  # [kn/deg]
-    k = interval(a, x)
-    h = a[k + 1] - a[k]
-    t = (x - a[k]) / h
-    t2, t3 = t * t, t * t * t
-    return ((2 * t3 - 3 * t2 + 1) * v[k] + (t3 - 2 * t2 + t) * h * d[k] + (-2 * t3 + 3 * t2) * v[k + 1]
-            + (t3 - t2) * h * d[k + 1])
+    return hermite(a, v, d, x)
 
 
 def column_speeds(grid: PolarGrid, j: int, twa_deg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

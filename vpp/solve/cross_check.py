@@ -28,7 +28,7 @@ from vpp.util.units import DEG, KNOT
 SEED = 0
 
 
-def cross_check(boat: Boat, table, solutions, n: int, equilibrium, seas: Mapping[float, tuple[float, float]],
+def cross_check(table, solutions, n: int, equilibrium, seas: Mapping[float, tuple[float, float]],
                 seed: int = SEED) -> dict:
     """Re-solve ``n`` (at most every) converged rows of ``table`` with SX + IPOPT (module notes).
 
@@ -45,7 +45,7 @@ def cross_check(boat: Boat, table, solutions, n: int, equilibrium, seas: Mapping
     for i in chosen:
         r = table.iloc[i]
         tws = r["tws_kn"] * KNOT
-        got = _ipopt_value(equilibrium(r["sail_set"]), boat, r, solutions[i], tws, seas[_tws_key(seas, tws)])
+        got = _ipopt_value(equilibrium(r["sail_set"]), r, solutions[i], tws, seas[_tws_key(seas, tws)])
         if got is None:
             failed += 1
             continue
@@ -69,7 +69,7 @@ def _tws_key(seas: Mapping[float, tuple[float, float]], tws: float) -> float:
     return min(seas, key=lambda t: abs(t - tws))
 
 
-def _ipopt_value(eq, boat: Boat, r, reported: Solution, tws: float, sea) -> float | None:
+def _ipopt_value(eq, r, reported: Solution, tws: float, sea) -> float | None:
     """IPOPT's best physical speed (grid) or VMG (beat, run) [kn] at the row ``r`` from the cold starts
     and from the reported ``x``; None where neither converges to a physical answer. The bounds are
     those of ``eq.boat``, the boat with the crew's fore-aft range its model allows (fixed: none), as

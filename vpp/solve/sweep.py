@@ -319,7 +319,7 @@ def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[fl
         from vpp.solve.cross_check import cross_check as check
         from vpp.solve.cross_check import sx_equilibrium
 
-        meta["cross_check"] = check(boat, table, solutions, cross_check, sx_equilibrium(boat, waves_key, model), seas)
+        meta["cross_check"] = check(table, solutions, cross_check, sx_equilibrium(boat, waves_key, model), seas)
     return Polar(boat.name, table, all_sets, meta, solutions)
 
 

@@ -58,7 +58,12 @@ def pchip(x, y, xi) -> np.ndarray:
     x, y = np.asarray(x, float), np.asarray(y, float)
     if x.ndim != 1 or x.size < 2 or x.shape != y.shape or np.any(np.diff(x) <= 0.0):
         raise ValueError("pchip: x must be 1-D, strictly increasing, at least 2 points, and match y")
-    d = pchip_slopes(x, y)
+    return hermite(x, y, pchip_slopes(x, y), xi)
+
+
+def hermite(x: np.ndarray, y: np.ndarray, d: np.ndarray, xi) -> np.ndarray:
+    """The cubic Hermite curve through ``(x, y)`` with slopes ``d`` at the increasing nodes ``x``,
+    evaluated at ``xi``; beyond the ends the end cubics continue."""
     xi = np.asarray(xi, float)
     k = interval(x, xi)
     h = x[k + 1] - x[k]
