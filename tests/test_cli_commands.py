@@ -7,16 +7,11 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from click.testing import CliRunner
 
-from vpp.cli import main
+from tests.helpers.cli import run
 from vpp.solve.result import COLUMNS
 
 YD41 = str(Path(__file__).resolve().parents[1] / "configs" / "yd41.yaml")
-
-
-def run(*args):
-    return CliRunner().invoke(main, [str(a) for a in args])
 
 
 @pytest.fixture(scope="module")

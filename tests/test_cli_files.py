@@ -16,27 +16,14 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from click.testing import CliRunner
 
 import vpp.solve
 from tests.conftest import orc_certificates
-from vpp.cli import main
+from tests.helpers.cli import one_line, run
 from vpp.solve.result import COLUMNS, Polar
 
 ROOT = Path(__file__).resolve().parents[1]
 YD41 = ROOT / "configs" / "yd41.yaml"
-
-
-def run(*args):
-    return CliRunner().invoke(main, [str(a) for a in args])
-
-
-def one_line(r) -> str:
-    assert r.exit_code == 2, r.output
-    assert r.exception is None or isinstance(r.exception, SystemExit), repr(r.exception)
-    errors = [ln for ln in r.output.splitlines() if ln.startswith("error:")]
-    assert len(errors) == 1 and "Traceback" not in r.output, r.output
-    return errors[0]
 
 
 def snapshot(folder: Path) -> dict[str, bytes]:

@@ -15,24 +15,13 @@ import pytest
 from click.testing import CliRunner
 
 import vpp.solve
+from tests.helpers.cli import one_line, run
 from vpp.cli import main
 from vpp.io.polar_io import write_csv
 from vpp.solve.result import COLUMNS, Polar
 
 ROOT = Path(__file__).resolve().parents[1]
 YD41 = ROOT / "configs" / "yd41.yaml"
-
-
-def run(*args):
-    return CliRunner().invoke(main, [str(a) for a in args])
-
-
-def one_line(r) -> str:
-    assert r.exit_code == 2, r.output
-    assert r.exception is None or isinstance(r.exception, SystemExit), repr(r.exception)
-    errors = [ln for ln in r.output.splitlines() if ln.startswith("error:")]
-    assert len(errors) == 1 and "Traceback" not in r.output, r.output
-    return errors[0]
 
 
 def _table(tws=(8.0, 12.0), twa=(60.0, 90.0, 150.0)) -> pd.DataFrame:

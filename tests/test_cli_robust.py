@@ -16,20 +16,16 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from click.testing import CliRunner
 
 import vpp.solve
-from vpp.cli import main
+from tests.helpers.cli import run
+from tests.helpers.processes import wait_for_workers
 from vpp.cli.support import EXIT_FAILED_POINTS, EXIT_INPUT, MAX_GRID_POINTS
 from vpp.solve.result import COLUMNS, Polar, count_failed, is_converged
 
 ROOT = Path(__file__).resolve().parents[1]
 YD41 = str(ROOT / "configs" / "yd41.yaml")
 VPP = [sys.executable, "-m", "vpp.cli"]
-
-
-def run(*args):
-    return CliRunner().invoke(main, [str(a) for a in args])
 
 
 def one_line_error(r, code=EXIT_INPUT) -> str:
@@ -185,12 +181,7 @@ def _kill_and_count_survivors(cmd, cwd) -> list[int]:
     psutil = pytest.importorskip("psutil")
     p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     proc = psutil.Process(p.pid)
-    kids: list = []
-    deadline = time.time() + 60
-    while time.time() < deadline and len(kids) < 2 and p.poll() is None:
-        time.sleep(0.1)
-        kids = proc.children(recursive=True)
-    assert len(kids) >= 2, "the command finished or never started its workers"
+    kids = wait_for_workers(p, proc)
     time.sleep(0.3)
     os.kill(p.pid, signal.SIGKILL)
     p.wait()

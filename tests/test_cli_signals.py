@@ -19,6 +19,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.helpers.processes import wait_for_workers
 from vpp.util.procs import EXIT_INTERRUPTED, descendants
 
 psutil = pytest.importorskip("psutil")
@@ -39,12 +40,7 @@ def interrupt(cmd, cwd, group: bool):
     p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=env,
                          start_new_session=True)
     proc = psutil.Process(p.pid)
-    kids: list = []
-    deadline = time.time() + 60
-    while time.time() < deadline and len(kids) < 2 and p.poll() is None:
-        time.sleep(0.1)
-        kids = proc.children(recursive=True)
-    assert len(kids) >= 2, "the command finished or never started its workers"
+    kids = wait_for_workers(p, proc)
     time.sleep(0.5)
     if group:
         os.killpg(p.pid, signal.SIGINT)

@@ -5,18 +5,13 @@ from __future__ import annotations
 from pathlib import Path
 
 import pandas as pd
-from click.testing import CliRunner
 
-from vpp.cli import main
+from tests.helpers.cli import run
 from vpp.studies.batch import cache_key
 from vpp.waves.polar_term import Waves
 from vpp.waves.spectra import SeaState
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs"
-
-
-def run(*args):
-    return CliRunner().invoke(main, [str(a) for a in args])
 
 
 def test_compare_in_waves_is_slower_than_calm(tmp_path):

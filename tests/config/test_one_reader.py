@@ -14,27 +14,14 @@ import threading
 from pathlib import Path
 
 import pytest
-from click.testing import CliRunner
 
-from vpp.cli import main
+from tests.helpers.cli import one_line, run
 from vpp.config import yaml12
 from vpp.config.load import MAX_FILE_BYTES, read_yaml
 from vpp.errors import InputError
 
 ROOT = Path(__file__).resolve().parents[2]
 YD41 = ROOT / "configs" / "yd41.yaml"
-
-
-def run(*args):
-    return CliRunner().invoke(main, [str(a) for a in args])
-
-
-def one_line(r) -> str:
-    assert r.exit_code == 2, r.output
-    assert r.exception is None or isinstance(r.exception, SystemExit), repr(r.exception)
-    errors = [ln for ln in r.output.splitlines() if ln.startswith("error:")]
-    assert len(errors) == 1 and "Traceback" not in r.output, r.output
-    return errors[0]
 
 
 # ---------------------------------------------------------------- the YAML 1.2 reader itself
