@@ -259,8 +259,8 @@ def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[fl
         largest difference from the polar's answers. 0 (default): none.
     while_solving : called once in this process while worker processes solve (before solving when there
         is one process), e.g. to import what writing the results needs: the parent is otherwise idle then.
-    coupled : trim and sinkage act on the resistance and the crew's fore-aft position is optimised
-        (the default); False solves the static-hull model (trim and sinkage reported only), to measure
+    coupled : trim and sinkage act on the resistance (the default; the crew's fore-aft position is
+        the model's ``crew_fore_aft``: fixed at the LCB, or optimised where free); False solves the static-hull model (trim and sinkage reported only), to measure
         the coupling's effect. Given, it overrides ``model``'s ``coupled``.
     model : the model choices (:class:`vpp.model_options.ModelOptions`): None (default) uses the boat
         file's ``model:`` block (``boat.model``); a mapping (``{"residuary": "ks1998"}``) changes those
@@ -309,7 +309,8 @@ def solve_polar(boat: Boat, tws: Sequence[float] | None = None, twa: Sequence[fl
                           "factor, keel downwash on the rudder, CL saturating at 1.1 (vpp.hydro.appendages)",
             "windage": "ORC 2023 Table 5.10", "wind": "log profile z0 0.005 m, TWS at the boat's reference height",
             "trim_sinkage": ("heave and pitch coupled: canoe-body DSYHS resistance and wetted area at the trimmed, "
-                             "sunk form; crew fore-aft position optimised (vpp.hydro.hydrostatics)" if coupled
+                             f"sunk form; crew fore-aft {'optimised' if model.crew_fore_aft == 'free' else 'fixed at the LCB'} "
+                             "(vpp.hydro.hydrostatics)" if coupled
                              else "computed and reported, not fed back into resistance"),
             "waves": waves_meta or None},
         "solver": _solver_stats(all_sets, table, wall, jobs) | {"nlp": {
